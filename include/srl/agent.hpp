@@ -61,9 +61,9 @@ public:
         AgentStreams streams = agent_streams(seed);
         noise_rng_ = streams.noise;
         if (status_ != Status::ok) return;  // every array stays zero; act/learn refuse
-        for (T& value : v_) value = draw_initial(streams.init, params_.weight_min, params_.weight_max);
-        for (T& value : w_) value = draw_initial(streams.init, params_.weight_min, params_.weight_max);
-        for (T& value : sigma_) value = draw_initial(streams.init, params_.sigma_min, params_.sigma_max);
+        for (T& value : v_[0]) value = draw_initial(streams.init, params_.weight_min, params_.weight_max);
+        for (T& value : w_[0]) value = draw_initial(streams.init, params_.weight_min, params_.weight_max);
+        for (T& value : sigma_[0]) value = draw_initial(streams.init, params_.sigma_min, params_.sigma_max);
         draw_noise();  // trial 0's noise
     }
 
@@ -94,29 +94,46 @@ public:
         const T delta = reward - r_hat_;  // r_hat from before this trial
 
         // eq. 3 (S*RL): dw_kj = delta y_k eps_*;  eq. 2 (REINFORCE SUN): dw_kj = delta eps_*
+        // (delta y_k is formed once per k: the same products, in the same order)
+        Buffer<Hidden> delta_y{};
+        for (std::size_t k = 0; k < Hidden; ++k) delta_y[k] = R == Rule::srl ? delta * y_[k] : delta;
         for (std::size_t j = 0; j < Out; ++j) {
-            for (std::size_t k = 0; k < Hidden; ++k) {
-                const T eps = eps_[sigma_index(j, k)];
-                dw_[j * Hidden + k] = R == Rule::srl ? delta * y_[k] * eps : delta * eps;
-            }
+            for (std::size_t k = 0; k < Hidden; ++k) dw_[j * Hidden + k] = delta_y[k] * eps_[sigma_index(j, k)];
         }
         // backprop with the OLD output weights: dv_ik = (sum_j dw_kj w_kj) y_k (1 - y_k) x_i
-        for (std::size_t k = 0; k < Hidden; ++k) {
-            T sum = tr::zero();
-            for (std::size_t j = 0; j < Out; ++j) sum += dw_[j * Hidden + k] * w_[j * Hidden + k];
-            back_[k] = sum * y_[k] * (tr::one() - y_[k]);
+        // (the sums over j run for all k at once: contiguous in k, each sum still in j order)
+        const T* const w_old = w_[bank_].data();
+        Buffer<Hidden> sum{};
+        for (std::size_t j = 0; j < Out; ++j) {
+            for (std::size_t k = 0; k < Hidden; ++k) sum[k] += dw_[j * Hidden + k] * w_old[j * Hidden + k];
         }
+        for (std::size_t k = 0; k < Hidden; ++k) back_[k] = sum[k] * y_[k] * (tr::one() - y_[k]);
         // w_kj += eta_w dw_kj;  v_ik += eta_v dv_ik
-        T* const w_next = next_buffer(w_, w_next_);
-        T* const v_next = next_buffer(v_, v_next_);
-        T* const sigma_next = next_buffer(sigma_, sigma_next_);
-        for (std::size_t s = 0; s < Out * Hidden; ++s) w_next[s] = w_[s] + params_.eta_w * dw_[s];
+        // Floating types write the other bank and switch to it only when every new value
+        // is finite (the marks are ORed in the same loops); fixed point saturates, so it
+        // has one bank and updates in place.
+        const unsigned next = guarded ? bank_ ^ 1U : bank_;
+        const T* const w = w_[bank_].data();
+        const T* const v = v_[bank_].data();
+        const T* const sigma = sigma_[bank_].data();
+        T* const w_next = w_[next].data();
+        T* const v_next = v_[next].data();
+        T* const sigma_next = sigma_[next].data();
+        Marks marks{};
+        for (std::size_t s = 0; s < Out * Hidden; ++s) {
+            w_next[s] = w[s] + params_.eta_w * dw_[s];
+            mark(marks, w_next[s]);
+        }
         for (std::size_t k = 0; k < Hidden; ++k) {
             for (std::size_t i = 0; i < fan_in; ++i) {
-                v_next[k * fan_in + i] = v_[k * fan_in + i] + params_.eta_v * (back_[k] * x_[i]);
+                v_next[k * fan_in + i] = v[k * fan_in + i] + params_.eta_v * (back_[k] * x_[i]);
+                mark(marks, v_next[k * fan_in + i]);
             }
         }
-        // sigma updates from this trial's eps and the sigma it was drawn from, only where sigma > 0
+        // sigma updates from this trial's eps and the sigma it was drawn from, only where
+        // sigma > 0. That gate (footnote 6) needs no branch: where a sigma is 0 its eps is 0
+        // too (eps = sigma z, and load_state refuses anything else), so both updates below
+        // add exactly 0 there and the sigma stays 0; only eq. 4's divisor must avoid 0.
         const T eta_delta = params_.eta_sigma * delta;
         T y_mean = tr::zero();
         if constexpr (R == Rule::srl && N != Noise::synapse) {
@@ -124,37 +141,34 @@ public:
             for (std::size_t k = 0; k < Hidden; ++k) y_sum += tr::widen(y_[k]);
             y_mean = tr::narrow_div_count(y_sum, Hidden);
         }
-        auto update_sigma = [&](std::size_t s, T y_star) {
-            const T sigma = sigma_[s];
-            const T eps = eps_[s];
-            T next = sigma;
-            if (sigma > tr::zero()) {
+        constexpr std::size_t rows = N == Noise::synapse ? Out : sigma_count;  // s = row * cols + col
+        constexpr std::size_t cols = N == Noise::synapse ? Hidden : 1;
+        Buffer<cols> eta_delta_y{};  // eta_s delta y*, y* = y_k (synapse) or mean_k y_k
+        for (std::size_t col = 0; col < cols; ++col) eta_delta_y[col] = eta_delta * (N == Noise::synapse ? y_[col] : y_mean);
+        for (std::size_t row = 0; row < rows; ++row) {
+            for (std::size_t col = 0; col < cols; ++col) {
+                const std::size_t s = row * cols + col;
+                const T sigma_s = sigma[s];
+                const T eps = eps_[s];
+                T updated;
                 if constexpr (R == Rule::srl) {
                     // eq. 5: sigma += eta_s delta y*_k (|eps| - c_s sigma), y* = y_k (synapse) or mean_k y_k
-                    next = sigma + eta_delta * y_star * (tr::abs(eps) - params_.c_sigma * sigma);
+                    updated = sigma_s + eta_delta_y[col] * (tr::abs(eps) - params_.c_sigma * sigma_s);
                 } else {
-                    // eq. 4: sigma += eta_s delta (eps^2 - sigma^2) / sigma
-                    (void)y_star;
-                    next = sigma + tr::div(eta_delta * (eps * eps - sigma * sigma), sigma);
+                    // eq. 4: sigma += eta_s delta (eps^2 - sigma^2) / sigma (divided by 1 where sigma is 0)
+                    const T divisor = sigma_s > tr::zero() ? sigma_s : tr::one();
+                    updated = sigma_s + tr::div(eta_delta * (eps * eps - sigma_s * sigma_s), divisor);
                 }
-                if (next < tr::zero()) next = tr::zero();  // sigma >= 0, no upper clamp
+                sigma_next[s] = updated < tr::zero() ? tr::zero() : updated;  // sigma >= 0, no upper clamp
+                mark(marks, sigma_next[s]);
             }
-            sigma_next[s] = next;
-        };
-        if constexpr (N == Noise::synapse) {
-            for (std::size_t j = 0; j < Out; ++j)
-                for (std::size_t k = 0; k < Hidden; ++k) update_sigma(j * Hidden + k, y_[k]);
-        } else {
-            for (std::size_t s = 0; s < sigma_count; ++s) update_sigma(s, y_mean);
         }
-        if constexpr (tr::has_non_finite) {
-            if (!all_finite(w_next_) || !all_finite(v_next_) || !all_finite(sigma_next_)) {
+        if constexpr (guarded) {
+            if (!tr::marks_finite(marks)) {  // the old bank is untouched: nothing changed
                 pending_ = false;
                 return status_ = Status::non_finite_update;
             }
-            w_ = w_next_;
-            v_ = v_next_;
-            sigma_ = sigma_next_;
+            bank_ = next;
         }
         draw_noise();  // the next trial's noise, from the new sigma
         // footnote 5: r_hat = d r + (1 - d) r_hat
@@ -169,15 +183,15 @@ public:
 
     /// v_ik, the weight from input i to hidden unit k; i == In is the bias weight.
     T hidden_weight(std::size_t k, std::size_t i) const noexcept {
-        return k < Hidden && i < fan_in ? v_[k * fan_in + i] : tr::zero();
+        return k < Hidden && i < fan_in ? v_[bank_][k * fan_in + i] : tr::zero();
     }
     /// w_kj, the mean weight of the synapse from hidden unit k to output j.
     T output_weight(std::size_t j, std::size_t k) const noexcept {
-        return j < Out && k < Hidden ? w_[j * Hidden + k] : tr::zero();
+        return j < Out && k < Hidden ? w_[bank_][j * Hidden + k] : tr::zero();
     }
     /// The sigma that governs synapse kj (sigma_kj, sigma_j or sigma).
     T sigma(std::size_t j, std::size_t k) const noexcept {
-        return j < Out && k < Hidden ? sigma_[sigma_index(j, k)] : tr::zero();
+        return j < Out && k < Hidden ? sigma_[bank_][sigma_index(j, k)] : tr::zero();
     }
     /// The eps on synapse kj for the current trial.
     T noise(std::size_t j, std::size_t k) const noexcept {
@@ -213,9 +227,9 @@ public:
 
     State state() const noexcept {
         State st;
-        st.v = v_;
-        st.w = w_;
-        st.sigma = sigma_;
+        st.v = v_[bank_];
+        st.w = w_[bank_];
+        st.sigma = sigma_[bank_];
         st.eps = eps_;
         st.r_hat = r_hat_;
         for (unsigned i = 0; i < 4; ++i) st.rng[i] = noise_rng_.state(i);
@@ -236,9 +250,9 @@ public:
                 return status_ = Status::invalid_state;
             }
         }
-        v_ = st.v;
-        w_ = st.w;
-        sigma_ = st.sigma;
+        v_[bank_] = st.v;
+        w_[bank_] = st.w;
+        sigma_[bank_] = st.sigma;
         eps_ = st.eps;
         r_hat_ = st.r_hat;
         noise_rng_ = Xoshiro128ss::from_state(st.rng[0], st.rng[1], st.rng[2], st.rng[3]);
@@ -261,11 +275,24 @@ public:
     }
 
 private:
-    static constexpr bool guarded = tr::has_non_finite;
-    using Sum = typename tr::accumulator;                 // the forward sums (wider for 16-bit fixed point)  // floating types: stage updates, check, commit
+    static constexpr bool guarded = tr::has_non_finite;   // floating types: check every update
+    static constexpr std::size_t banks = guarded ? 2 : 1;  // ... so they keep the old values in a second bank
+    using Sum = typename tr::accumulator;                  // the forward sums (wider for 16-bit fixed point)
     template <std::size_t Size> using Buffer = std::array<T, Size>;
-    struct Empty {};
-    template <std::size_t Size> using Staging = std::conditional_t<guarded, Buffer<Size>, Empty>;
+    template <std::size_t Size> using Banked = std::array<Buffer<Size>, banks>;
+    struct NoMarks {};
+    template <class U, bool> struct MarksOf { using type = NoMarks; };
+    template <class U> struct MarksOf<U, true> { using type = typename scalar_traits<U>::finite_mark; };
+    using Marks = typename MarksOf<T, guarded>::type;
+
+    static void mark(Marks& marks, T value) noexcept {
+        if constexpr (guarded) {
+            marks |= tr::finite_mark_of(value);
+        } else {
+            (void)marks;
+            (void)value;
+        }
+    }
 
     bool params_ok() const noexcept { return status_ != Status::invalid_params; }
 
@@ -279,13 +306,13 @@ private:
         // hidden layer: net_k = (sum_i v_ik x_i) / I, y_k = logistic(lambda net_k)
         for (std::size_t k = 0; k < Hidden; ++k) {
             Sum sum{};
-            for (std::size_t i = 0; i < fan_in; ++i) sum += tr::widen(v_[k * fan_in + i] * x_[i]);
+            for (std::size_t i = 0; i < fan_in; ++i) sum += tr::widen(v_[bank_][k * fan_in + i] * x_[i]);
             y_[k] = tr::logistic(params_.lambda * tr::narrow_div_count(sum, fan_in));
         }
         // eq. 1: net_j = (sum_k y_k (w_kj + eps_*)) / H, o_j = logistic(lambda net_j)
         for (std::size_t j = 0; j < Out; ++j) {
             Sum sum{};
-            for (std::size_t k = 0; k < Hidden; ++k) sum += tr::widen(y_[k] * (w_[j * Hidden + k] + eps_[sigma_index(j, k)]));
+            for (std::size_t k = 0; k < Hidden; ++k) sum += tr::widen(y_[k] * (w_[bank_][j * Hidden + k] + eps_[sigma_index(j, k)]));
             o_[j] = tr::logistic(params_.lambda * tr::narrow_div_count(sum, Hidden));
         }
         pending_ = true;
@@ -299,18 +326,8 @@ private:
 
     void draw_noise() noexcept {
         Xoshiro128ss g = noise_rng_;  // a local copy the compiler can keep in registers
-        for (std::size_t s = 0; s < sigma_count; ++s) eps_[s] = sigma_[s] * tr::standard_normal(g);
+        for (std::size_t s = 0; s < sigma_count; ++s) eps_[s] = sigma_[bank_][s] * tr::standard_normal(g);
         noise_rng_ = g;
-    }
-
-    template <std::size_t Size, class Stage>
-    static T* next_buffer(Buffer<Size>& current, Stage& staged) noexcept {
-        if constexpr (guarded) {
-            return staged.data();
-        } else {
-            (void)staged;
-            return current.data();  // fixed point saturates: update in place
-        }
     }
 
     template <class Array> static bool all_finite(const Array& a) noexcept { return tr::all_finite(a.data(), a.size()); }
@@ -318,18 +335,16 @@ private:
     Params<T> params_;
     Status status_;
     Xoshiro128ss noise_rng_{std::uint64_t{0}};
-    Buffer<Hidden * (In + 1)> v_{};       // v_[k*I + i]
-    Buffer<Out * Hidden> w_{};            // w_[j*H + k]
-    Buffer<sigma_count> sigma_{};
+    Banked<Hidden * (In + 1)> v_{};       // v_[bank_][k*I + i]
+    Banked<Out * Hidden> w_{};            // w_[bank_][j*H + k]
+    Banked<sigma_count> sigma_{};
     Buffer<sigma_count> eps_{};
     Buffer<In + 1> x_{};                  // the last state, bias last
     Buffer<Hidden> y_{};
     action_type o_{};
     Buffer<Out * Hidden> dw_{};
     Buffer<Hidden> back_{};               // (sum_j dw_kj w_kj) y_k (1 - y_k)
-    Staging<Out * Hidden> w_next_{};
-    Staging<Hidden * (In + 1)> v_next_{};
-    Staging<sigma_count> sigma_next_{};
+    unsigned bank_ = 0;                   // the bank that holds the current v, w, sigma
     T r_hat_ = tr::zero();
     std::uint64_t trials_ = 0;
     bool pending_ = false;

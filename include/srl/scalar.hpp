@@ -11,6 +11,8 @@
 //   T div(T a, T b)                   a / b, called only with b > 0
 //   T abs(T), T logistic(T z) = 1 / (1 + e^-z), bool is_finite(T)
 //   bool all_finite(const T*, size_t)  (used only when has_non_finite)
+//   finite_mark, finite_mark_of(T), marks_finite(finite_mark)
+//                                     the same check fused into loops (only when has_non_finite)
 //   T round_to_hundredths(T)          the authors' 2-decimal rounding of initial values
 //   T uniform01(uint32 bits)          [0, 1) from 32 random bits
 //   accumulator, widen(T), narrow_div_count(accumulator, n)
@@ -51,22 +53,30 @@ template <class F> struct floating_traits {
     static constexpr F abs(F x) noexcept { return math::abs(x); }
     static constexpr F logistic(F z) noexcept { return F(1) / (F(1) + math::exp(-z)); }
     static constexpr bool is_finite(F x) noexcept { return math::is_finite(x); }
-    /// All of p[0..n) finite. An exponent of all ones marks inf and NaN: adding one
-    /// unit of the exponent's lowest bit to (bits & exponent mask) carries into the
-    /// sign position exactly then. And, add, or: branch-free and vectorisable.
-    static bool all_finite(const F* p, std::size_t n) noexcept {
+    /// The finiteness check, fused into the Agent's update loops: an exponent of all
+    /// ones marks inf and NaN, and adding one unit of the exponent's lowest bit to
+    /// (bits & exponent mask) carries into the sign position exactly then. OR the marks
+    /// of many values together (and, add, or: branch-free and vectorisable), then ask
+    /// marks_finite once.
+    using finite_mark = typename math::detail::bits_of<F>::uint;
+    static finite_mark finite_mark_of(F x) noexcept {
         using B = math::detail::bits_of<F>;
-        using U = typename B::uint;
+        using U = finite_mark;
         constexpr int width = static_cast<int>(sizeof(F) * 8);
         constexpr U exponent = static_cast<U>(static_cast<U>((U{1} << (width - 1 - B::mantissa)) - 1U) << B::mantissa);
         constexpr U unit = static_cast<U>(U{1} << B::mantissa);
-        U carry = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            U u = 0;
-            std::memcpy(&u, p + i, sizeof u);
-            carry |= static_cast<U>((u & exponent) + unit);
-        }
-        return (carry >> (width - 1)) == 0U;
+        U u = 0;
+        std::memcpy(&u, &x, sizeof u);
+        return static_cast<U>((u & exponent) + unit);
+    }
+    static constexpr bool marks_finite(finite_mark marks) noexcept {
+        return (marks >> (sizeof(F) * 8 - 1)) == 0U;
+    }
+    /// All of p[0..n) finite.
+    static bool all_finite(const F* p, std::size_t n) noexcept {
+        finite_mark marks = 0;
+        for (std::size_t i = 0; i < n; ++i) marks |= finite_mark_of(p[i]);
+        return marks_finite(marks);
     }
     static constexpr F round_to_hundredths(F x) noexcept {
         return static_cast<F>(math::detail::round_to_int(x * F(100))) / F(100);
