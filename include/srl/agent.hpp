@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "detail/config.hpp"
 #include "params.hpp"
 #include "random.hpp"
 #include "scalar.hpp"
@@ -93,25 +94,10 @@ public:
 
         const T delta = reward - r_hat_;  // r_hat from before this trial
 
-        // eq. 3 (S*RL): dw_kj = delta y_k eps_*;  eq. 2 (REINFORCE SUN): dw_kj = delta eps_*
-        // (delta y_k is formed once per k: the same products, in the same order)
-        Buffer<Hidden> delta_y{};
-        for (std::size_t k = 0; k < Hidden; ++k) delta_y[k] = R == Rule::srl ? delta * y_[k] : delta;
-        for (std::size_t j = 0; j < Out; ++j) {
-            for (std::size_t k = 0; k < Hidden; ++k) dw_[j * Hidden + k] = delta_y[k] * eps_[sigma_index(j, k)];
-        }
-        // backprop with the OLD output weights: dv_ik = (sum_j dw_kj w_kj) y_k (1 - y_k) x_i
-        // (the sums over j run for all k at once: contiguous in k, each sum still in j order)
-        const T* const w_old = w_[bank_].data();
-        Buffer<Hidden> sum{};
-        for (std::size_t j = 0; j < Out; ++j) {
-            for (std::size_t k = 0; k < Hidden; ++k) sum[k] += dw_[j * Hidden + k] * w_old[j * Hidden + k];
-        }
-        for (std::size_t k = 0; k < Hidden; ++k) back_[k] = sum[k] * y_[k] * (tr::one() - y_[k]);
-        // w_kj += eta_w dw_kj;  v_ik += eta_v dv_ik
-        // Floating types write the other bank and switch to it only when every new value
-        // is finite (the marks are ORed in the same loops); fixed point saturates, so it
-        // has one bank and updates in place.
+        // Floating types write the new v, w, sigma into the other bank and switch to it only
+        // when every new value is finite (the marks are ORed as the values are stored); fixed
+        // point saturates, so it has one bank and updates in place (each value is read before
+        // it is overwritten).
         const unsigned next = guarded ? bank_ ^ 1U : bank_;
         const T* const w = w_[bank_].data();
         const T* const v = v_[bank_].data();
@@ -120,13 +106,31 @@ public:
         T* const v_next = v_[next].data();
         T* const sigma_next = sigma_[next].data();
         Marks marks{};
-        for (std::size_t s = 0; s < Out * Hidden; ++s) {
-            w_next[s] = w[s] + params_.eta_w * dw_[s];
-            mark(marks, w_next[s]);
+        const T eta_w = params_.eta_w;  // locals: a store to a T array cannot then force a reload
+        const T eta_v = params_.eta_v;
+        const T c_sigma = params_.c_sigma;
+
+        // One pass over the synapses kj, with the OLD w_kj:
+        //   eq. 3 (S*RL): dw_kj = delta y_k eps_*;  eq. 2 (REINFORCE SUN): dw_kj = delta eps_*
+        //   backprop: back_k = sum_j dw_kj w_kj (each sum in j order)
+        //   w_kj += eta_w dw_kj
+        Buffer<Hidden> delta_y{};  // delta y_k (S*RL) or delta, formed once per k
+        for (std::size_t k = 0; k < Hidden; ++k) delta_y[k] = R == Rule::srl ? delta * y_[k] : delta;
+        Buffer<Hidden> back{};
+        for (std::size_t j = 0; j < Out; ++j) {
+            SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) {
+                const std::size_t s = j * Hidden + k;
+                const T dw = delta_y[k] * eps_[sigma_index(j, k)];
+                back[k] += dw * w[s];
+                w_next[s] = w[s] + eta_w * dw;
+                mark(marks, w_next[s]);
+            }
         }
+        // dv_ik = back_k y_k (1 - y_k) x_i (no lambda, no 1/H: as the authors' code);  v_ik += eta_v dv_ik
+        for (std::size_t k = 0; k < Hidden; ++k) back[k] = back[k] * y_[k] * (tr::one() - y_[k]);
         for (std::size_t k = 0; k < Hidden; ++k) {
-            for (std::size_t i = 0; i < fan_in; ++i) {
-                v_next[k * fan_in + i] = v[k * fan_in + i] + params_.eta_v * (back_[k] * x_[i]);
+            SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
+                v_next[k * fan_in + i] = v[k * fan_in + i] + eta_v * (back[k] * x_[i]);
                 mark(marks, v_next[k * fan_in + i]);
             }
         }
@@ -146,14 +150,14 @@ public:
         Buffer<cols> eta_delta_y{};  // eta_s delta y*, y* = y_k (synapse) or mean_k y_k
         for (std::size_t col = 0; col < cols; ++col) eta_delta_y[col] = eta_delta * (N == Noise::synapse ? y_[col] : y_mean);
         for (std::size_t row = 0; row < rows; ++row) {
-            for (std::size_t col = 0; col < cols; ++col) {
+            SRL_UNROLL for (std::size_t col = 0; col < cols; ++col) {
                 const std::size_t s = row * cols + col;
                 const T sigma_s = sigma[s];
                 const T eps = eps_[s];
                 T updated;
                 if constexpr (R == Rule::srl) {
                     // eq. 5: sigma += eta_s delta y*_k (|eps| - c_s sigma), y* = y_k (synapse) or mean_k y_k
-                    updated = sigma_s + eta_delta_y[col] * (tr::abs(eps) - params_.c_sigma * sigma_s);
+                    updated = sigma_s + eta_delta_y[col] * (tr::abs(eps) - c_sigma * sigma_s);
                 } else {
                     // eq. 4: sigma += eta_s delta (eps^2 - sigma^2) / sigma (divided by 1 where sigma is 0)
                     const T divisor = sigma_s > tr::zero() ? sigma_s : tr::one();
@@ -287,7 +291,7 @@ private:
 
     static void mark(Marks& marks, T value) noexcept {
         if constexpr (guarded) {
-            marks |= tr::finite_mark_of(value);
+            tr::add_finite_mark(marks, value);
         } else {
             (void)marks;
             (void)value;
@@ -306,13 +310,13 @@ private:
         // hidden layer: net_k = (sum_i v_ik x_i) / I, y_k = logistic(lambda net_k)
         for (std::size_t k = 0; k < Hidden; ++k) {
             Sum sum{};
-            for (std::size_t i = 0; i < fan_in; ++i) sum += tr::widen(v_[bank_][k * fan_in + i] * x_[i]);
+            SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) sum += tr::widen(v_[bank_][k * fan_in + i] * x_[i]);
             y_[k] = tr::logistic(params_.lambda * tr::narrow_div_count(sum, fan_in));
         }
         // eq. 1: net_j = (sum_k y_k (w_kj + eps_*)) / H, o_j = logistic(lambda net_j)
         for (std::size_t j = 0; j < Out; ++j) {
             Sum sum{};
-            for (std::size_t k = 0; k < Hidden; ++k) sum += tr::widen(y_[k] * (w_[bank_][j * Hidden + k] + eps_[sigma_index(j, k)]));
+            SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) sum += tr::widen(y_[k] * (w_[bank_][j * Hidden + k] + eps_[sigma_index(j, k)]));
             o_[j] = tr::logistic(params_.lambda * tr::narrow_div_count(sum, Hidden));
         }
         pending_ = true;
@@ -342,8 +346,6 @@ private:
     Buffer<In + 1> x_{};                  // the last state, bias last
     Buffer<Hidden> y_{};
     action_type o_{};
-    Buffer<Out * Hidden> dw_{};
-    Buffer<Hidden> back_{};               // (sum_j dw_kj w_kj) y_k (1 - y_k)
     unsigned bank_ = 0;                   // the bank that holds the current v, w, sigma
     T r_hat_ = tr::zero();
     std::uint64_t trials_ = 0;

@@ -11,7 +11,7 @@
 //   T div(T a, T b)                   a / b, called only with b > 0
 //   T abs(T), T logistic(T z) = 1 / (1 + e^-z), bool is_finite(T)
 //   bool all_finite(const T*, size_t)  (used only when has_non_finite)
-//   finite_mark, finite_mark_of(T), marks_finite(finite_mark)
+//   finite_mark, add_finite_mark(finite_mark&, T), marks_finite(finite_mark)
 //                                     the same check fused into loops (only when has_non_finite)
 //   T round_to_hundredths(T)          the authors' 2-decimal rounding of initial values
 //   T uniform01(uint32 bits)          [0, 1) from 32 random bits
@@ -25,6 +25,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "math.hpp"
 #include "random.hpp"
@@ -50,32 +51,62 @@ template <class F> struct floating_traits {
     }
     static constexpr F div_count(F x, std::size_t n) noexcept { return x / static_cast<F>(n); }
     static constexpr F div(F a, F b) noexcept { return a / b; }
-    static constexpr F abs(F x) noexcept { return math::abs(x); }
+    /// |x|: one instruction (vabs, andpd) where the compiler has the builtin; math::abs
+    /// (a compare and a negation) elsewhere. They differ only on -0, which both map to a zero.
+    static constexpr F abs(F x) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+        if constexpr (sizeof(F) == 4) {
+            return __builtin_fabsf(x);
+        } else {
+            return __builtin_fabs(x);
+        }
+#else
+        return math::abs(x);
+#endif
+    }
     static constexpr F logistic(F z) noexcept { return F(1) / (F(1) + math::exp(-z)); }
     static constexpr bool is_finite(F x) noexcept { return math::is_finite(x); }
-    /// The finiteness check, fused into the Agent's update loops: an exponent of all
-    /// ones marks inf and NaN, and adding one unit of the exponent's lowest bit to
-    /// (bits & exponent mask) carries into the sign position exactly then. OR the marks
-    /// of many values together (and, add, or: branch-free and vectorisable), then ask
-    /// marks_finite once.
-    using finite_mark = typename math::detail::bits_of<F>::uint;
-    static finite_mark finite_mark_of(F x) noexcept {
-        using B = math::detail::bits_of<F>;
-        using U = finite_mark;
-        constexpr int width = static_cast<int>(sizeof(F) * 8);
-        constexpr U exponent = static_cast<U>(static_cast<U>((U{1} << (width - 1 - B::mantissa)) - 1U) << B::mantissa);
-        constexpr U unit = static_cast<U>(U{1} << B::mantissa);
-        U u = 0;
-        std::memcpy(&u, &x, sizeof u);
-        return static_cast<U>((u & exponent) + unit);
+    /// The finiteness check, fused into the Agent's update loops: start from
+    /// finite_mark{}, add_finite_mark(marks, x) for every value, then ask marks_finite
+    /// once. Two exact implementations, chosen for the target:
+    ///  - bits (default): an exponent of all ones marks inf and NaN, and adding one unit
+    ///    of the exponent's lowest bit to (bits & exponent mask) carries into the sign
+    ///    position exactly then; the carries are ORed (and, add, or: vectorisable).
+    ///  - a scalar hardware FPU without vector unit (Cortex-M4F/M7): marks += x - x, which
+    ///    adds +0 exactly when x is finite and NaN otherwise (NaN sticks): two FPU
+    ///    instructions instead of a move to the integer side and three integer ones.
+    static constexpr bool fpu_marks =
+#if defined(__ARM_FP) && !defined(__ARM_NEON) && !defined(__aarch64__)
+        (__ARM_FP & (sizeof(F) == 4 ? 4 : 8)) != 0;
+#else
+        false;
+#endif
+    using finite_mark = std::conditional_t<fpu_marks, F, typename math::detail::bits_of<F>::uint>;
+    static void add_finite_mark(finite_mark& marks, F x) noexcept {
+        if constexpr (fpu_marks) {
+            marks = marks + (x - x);
+        } else {
+            using B = math::detail::bits_of<F>;
+            using U = finite_mark;
+            constexpr int width = static_cast<int>(sizeof(F) * 8);
+            constexpr U exponent = static_cast<U>(static_cast<U>((U{1} << (width - 1 - B::mantissa)) - 1U) << B::mantissa);
+            constexpr U unit = static_cast<U>(U{1} << B::mantissa);
+            U u = 0;
+            std::memcpy(&u, &x, sizeof u);
+            marks |= static_cast<U>((u & exponent) + unit);
+        }
     }
     static constexpr bool marks_finite(finite_mark marks) noexcept {
-        return (marks >> (sizeof(F) * 8 - 1)) == 0U;
+        if constexpr (fpu_marks) {
+            return marks == F(0);
+        } else {
+            return (marks >> (sizeof(F) * 8 - 1)) == 0U;
+        }
     }
     /// All of p[0..n) finite.
     static bool all_finite(const F* p, std::size_t n) noexcept {
-        finite_mark marks = 0;
-        for (std::size_t i = 0; i < n; ++i) marks |= finite_mark_of(p[i]);
+        finite_mark marks{};
+        for (std::size_t i = 0; i < n; ++i) add_finite_mark(marks, p[i]);
         return marks_finite(marks);
     }
     static constexpr F round_to_hundredths(F x) noexcept {
