@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -88,6 +89,70 @@ TEST_CASE("exp is correctly rounded in at least 99% of cases", "[math]") {
     CHECK(fraction_f < 0.01);
 }
 
+TEST_CASE("exp is within 1 ulp where the fast and the slow path meet, and near the ends", "[math]") {
+    // fast path for |x| < 708 (double) and 87 (float); the slow path applies 2^e in two
+    // steps (overflow side) or rounds once more onto the subnormal grid
+    auto ours = [](double x) { return srl::math::exp(x); };
+    auto ref = [](double x) { return std::exp(x); };
+    CHECK(max_ulps(707.9, 708.1, 20000, ours, ref) <= 1);
+    CHECK(max_ulps(-708.1, -707.9, 20000, ours, ref) <= 1);
+    CHECK(max_ulps(709.0, 709.78, 20000, ours, ref) <= 1);
+    CHECK(max_ulps(-745.13, -740.0, 20000, ours, ref) <= 1);
+    auto oursf = [](float x) { return srl::math::exp(x); };
+    auto reff = [](float x) { return std::exp(x); };
+    CHECK(max_ulps(86.9f, 87.1f, 20000, oursf, reff) <= 1);
+    CHECK(max_ulps(-87.1f, -86.9f, 20000, oursf, reff) <= 1);
+    CHECK(max_ulps(87.0f, 88.72f, 20000, oursf, reff) <= 1);
+    CHECK(max_ulps(-103.97f, -87.0f, 200000, oursf, reff) <= 1);  // subnormal results
+    CHECK(max_ulps(-1e-6f, 1e-6f, 10000, oursf, reff) <= 1);
+}
+
+TEST_CASE("exp(float) is within 1 ulp of libm for every float in [-16, 16)", "[math]") {
+    // the range the logistic sees in practice; every 61st bit pattern (about 1.8e7 floats:
+    // every binade, every table index, both signs)
+    long long worst = 0;
+    long long n = 0, differ = 0;
+    for (std::uint32_t u = 0; u < 0xFFFFFFFFU - 61U; u += 61U) {
+        float x;
+        std::memcpy(&x, &u, sizeof x);
+        if (!(x > -16.0f && x < 16.0f)) continue;
+        const float a = srl::math::exp(x);
+        const float b = static_cast<float>(std::exp(static_cast<double>(x)));  // correctly rounded but for double rounding
+        const long long d = ulps(a, b);
+        worst = std::max(worst, d);
+        differ += d != 0;
+        ++n;
+    }
+    INFO(n << " floats, " << differ << " differ from the rounded double exp");
+    CHECK(worst <= 1);
+    CHECK(static_cast<double>(differ) < 0.01 * static_cast<double>(n));
+}
+
+TEST_CASE("special values of exp(float)", "[math]") {
+    using lim = std::numeric_limits<float>;
+    CHECK(srl::math::exp(0.0f) == 1.0f);
+    CHECK(srl::math::exp(-0.0f) == 1.0f);
+    CHECK(std::isnan(srl::math::exp(lim::quiet_NaN())));
+    CHECK(srl::math::exp(lim::infinity()) == lim::infinity());
+    CHECK(srl::math::exp(-lim::infinity()) == 0.0f);
+    CHECK(srl::math::exp(lim::max()) == lim::infinity());
+    CHECK(srl::math::exp(-lim::max()) == 0.0f);
+    CHECK(srl::math::exp(88.72f) == std::exp(88.72f));                   // largest results: finite
+    CHECK(srl::math::exp(88.73f) == lim::infinity());
+    CHECK(srl::math::exp(-103.9f) > 0.0f);                                // subnormal, not flushed
+    CHECK(srl::math::exp(-103.9f) < lim::min());
+    CHECK(srl::math::exp(lim::denorm_min()) == 1.0f);
+    using dlim = std::numeric_limits<double>;
+    CHECK(srl::math::exp(-0.0) == 1.0);
+    CHECK(srl::math::exp(dlim::max()) == dlim::infinity());
+    CHECK(srl::math::exp(-dlim::max()) == 0.0);
+    CHECK(srl::math::exp(709.78) == std::exp(709.78));
+    CHECK(srl::math::exp(709.79) == dlim::infinity());
+    CHECK(srl::math::exp(-745.0) == std::exp(-745.0));                   // the smallest subnormal
+    CHECK(srl::math::exp(-740.0) < dlim::min());
+    CHECK(srl::math::exp(dlim::denorm_min()) == 1.0);
+}
+
 TEST_CASE("all_finite finds inf and NaN anywhere", "[math]") {
     using tr = srl::scalar_traits<double>;
     double a[37];
@@ -138,6 +203,22 @@ TEST_CASE("compile-time and run-time evaluation give the same bits", "[math]") {
     CHECK(e1 == srl::math::exp(static_cast<double>(x1)));
     CHECK(l1 == srl::math::log(static_cast<double>(x2)));
     CHECK(e2 == srl::math::exp(static_cast<float>(x3)));
+    // more points, on both paths and on every table index's neighbourhood
+    constexpr double xs[] = {-744.5, -720.3, -707.99, -20.25, -1.0e-3, 1.0e-300, 0.34657359, 3.0, 708.5, 709.5};
+    constexpr double cs[] = {srl::math::exp(xs[0]), srl::math::exp(xs[1]), srl::math::exp(xs[2]), srl::math::exp(xs[3]),
+                             srl::math::exp(xs[4]), srl::math::exp(xs[5]), srl::math::exp(xs[6]), srl::math::exp(xs[7]),
+                             srl::math::exp(xs[8]), srl::math::exp(xs[9])};
+    for (int i = 0; i < 10; ++i) {
+        volatile double v = xs[i];
+        CHECK(cs[i] == srl::math::exp(static_cast<double>(v)));
+    }
+    constexpr float fxs[] = {-103.5f, -90.25f, -86.99f, -5.125f, 1.0e-30f, 0.5f, 87.5f, 88.5f};
+    constexpr float fcs[] = {srl::math::exp(fxs[0]), srl::math::exp(fxs[1]), srl::math::exp(fxs[2]), srl::math::exp(fxs[3]),
+                             srl::math::exp(fxs[4]), srl::math::exp(fxs[5]), srl::math::exp(fxs[6]), srl::math::exp(fxs[7])};
+    for (int i = 0; i < 8; ++i) {
+        volatile float v = fxs[i];
+        CHECK(fcs[i] == srl::math::exp(static_cast<float>(v)));
+    }
     CHECK(ulps(s1, std::sqrt(2.0)) <= 1);
     CHECK(ulps(srl::math::sqrt_newton(1e-300), std::sqrt(1e-300)) <= 1);
     CHECK(ulps(srl::math::sqrt_newton(12345.678), std::sqrt(12345.678)) <= 1);

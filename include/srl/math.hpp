@@ -4,8 +4,11 @@
 // the Gaussian sampler's tables can be computed at compile time.
 //
 // Accuracy (measured by tests/test_math.cpp against the host's libm):
-//   exp: |error| < 1 ulp over the whole finite range, correctly rounded in ~99% of
-//        cases (table of 2^(j/N) in two parts, Cody-Waite reduction, short Taylor polynomial);
+//   exp: |error| <= 1 ulp over the whole finite range (subnormal results: 1 ulp of the
+//        subnormal grid), correctly rounded in ~99.9% (double) and ~99.55% (float) of
+//        cases on [-30, 30] (table of 2^(j/N) with a relative tail, N = 128 / 32,
+//        Cody-Waite reduction, Taylor polynomial of degree 5 / 3; every float in
+//        (-104, 89) checked once: within 1 ulp, 99.95% correctly rounded);
 //   log: |error| < 1 ulp for positive normal inputs (atanh series on
 //        m in [sqrt(1/2), sqrt(2))).
 // Compile with -ffp-contract=off (our toolchain files and CMake presets do) so no
@@ -17,6 +20,14 @@
 #include <limits>
 
 #include "detail/exp2_table.hpp"
+
+#if defined(__GNUC__) || defined(__clang__)
+#define SRL_LIKELY(x) __builtin_expect(!!(x), 1)
+#define SRL_NOINLINE __attribute__((noinline))
+#else
+#define SRL_LIKELY(x) (x)
+#define SRL_NOINLINE
+#endif
 
 namespace srl::math {
 namespace detail {
@@ -90,44 +101,113 @@ template <class F> constexpr int round_to_int(F v) noexcept {
     return static_cast<int>(v < F(0) ? v - F(0.5) : v + F(0.5));
 }
 
-/// e^x = 2^(k/N) e^r with k = round(x N / ln2), r = x - k ln2/N (Cody-Waite, two
-/// parts), |r| <= ln2 / (2N); 2^(k/N) = 2^e 2^(j/N) from a hi + lo table, e^r - 1 by
-/// its Taylor polynomial. One final rounding dominates: within 1 ulp, and correctly
-/// rounded in all but about 1% of cases (tests/test_math.cpp measures both).
-template <class F, class Table, int Degree> constexpr F exp_table(F x) noexcept {
-    const int k = detail::round_to_int(x * Table::inv_step);
-    const F kf = static_cast<F>(k);
-    const F r = (x - kf * Table::step_hi) - kf * Table::step_lo;
-    const int j = k & (Table::size - 1);   // k = N e + j, 0 <= j < N
-    const int e = (k - j) / Table::size;
-    // p = e^r - 1
-    F p = F(0);
-    if constexpr (Degree == 6) {
-        p = r + r * r * (F(1) / 2 + r * (F(1) / 6 + r * (F(1) / 24 + r * (F(1) / 120 + r * (F(1) / 720)))));
+/// The table and the limits of e^x for each type. fast: below it in magnitude the
+/// result is normal and finite, so 2^e can be put into the exponent bits directly.
+template <class F> struct exp_limits;
+template <> struct exp_limits<double> {
+    using table = exp2_table_double;
+    static constexpr double fast = 708.0;                       // e^-708 > 2^-1022, e^708 < 2^1022
+    static constexpr double overflow = 709.782712893383973096;  // ln(DBL_MAX)
+    static constexpr double underflow = -745.133219101941108420; // ln(denorm_min / 2)
+};
+template <> struct exp_limits<float> {
+    using table = exp2_table_float;
+    static constexpr float fast = 87.0f;                        // e^-87 > 2^-126, e^87 < 2^127
+    static constexpr float overflow = 88.7228394f;
+    static constexpr float underflow = -103.972084f;
+};
+
+/// The reduction shared by both paths: e^x = 2^(k/N) e^r, k = round(x N / ln2) by the
+/// shift trick (no conversion, no branch: ties to even), r = x - k ln2/N in two
+/// Cody-Waite parts (k * step_hi and the first subtraction are exact), |r| <= ln2/(2N)
+/// (plus a rounding), and p = e^r - 1 by its Taylor polynomial (Horner).
+template <class F> struct exp_reduction {
+    F shifted;  // k + shift: its low bits are k
+    F kd;       // k
+    F p;        // e^r - 1
+};
+template <class F> constexpr exp_reduction<F> exp_reduce(F x) noexcept {
+    using T = typename exp_limits<F>::table;
+    const F shifted = x * T::inv_step + T::shift;
+    const F kd = shifted - T::shift;
+    const F r = (x - kd * T::step_hi) - kd * T::step_lo;
+    F q = F(0);  // (e^r - 1) / r - 1
+    if constexpr (sizeof(T::c) / sizeof(T::c[0]) == 6) {
+        q = r * (T::c[2] + r * (T::c[3] + r * (T::c[4] + r * T::c[5])));
     } else {
-        p = r + r * r * (F(1) / 2 + r * (F(1) / 6 + r * (F(1) / 24)));
+        static_assert(sizeof(T::c) / sizeof(T::c[0]) == 4, "exp: degree 3 or 5");
+        q = r * (T::c[2] + r * T::c[3]);
     }
-    const F hi = Table::hi[j];
-    return scale2(hi + (hi * p + Table::lo[j]), e);
+    return {shifted, kd, r * (F(1) + q)};
+}
+
+/// |x| < exp_limits<F>::fast: e^x = s + s (tail[j] + p) with s = 2^e hi[j], k = N e + j.
+/// At run time s is built from bits: table[j].bits (hi[j]'s bits minus j << (mantissa -
+/// log2 N)) plus k << (mantissa - log2 N), one integer add that puts e into the exponent
+/// field (the shift constant's high bits fall off the left end); in constant evaluation
+/// s = hi[j] * 2^e, the same value. One final rounding dominates the error.
+template <class F> constexpr F exp_fast(F x) noexcept {
+    using T = typename exp_limits<F>::table;
+    using B = bits_of<F>;
+    using U = typename B::uint;
+    const exp_reduction<F> red = exp_reduce(x);
+    if (constant_evaluated()) {
+        const int k = static_cast<int>(red.kd);
+        const int j = k & (T::size - 1);
+        const F s = T::hi[j] * pow2<F>((k - j) / T::size);
+        return s + s * (T::table[j].tail + red.p);
+    }
+    U kb{};
+    std::memcpy(&kb, &red.shifted, sizeof kb);
+    const auto& entry = T::table[kb & static_cast<U>(T::size - 1)];
+    const U sb = static_cast<U>(entry.bits + static_cast<U>(kb << (B::mantissa - T::log2_size)));
+    F s{};
+    std::memcpy(&s, &sb, sizeof s);
+    return s + s * (entry.tail + red.p);
+}
+
+/// hi[j] = 2^(j/N) rounded: from hi[] in constant evaluation, from table[j].bits at run time.
+template <class T, class F> constexpr F exp_table_hi(int j) noexcept {
+    if (constant_evaluated()) return T::hi[j];
+    using B = bits_of<F>;
+    using U = typename B::uint;
+    const U b = static_cast<U>(T::table[j].bits + (static_cast<U>(j) << (B::mantissa - T::log2_size)));
+    F h{};
+    std::memcpy(&h, &b, sizeof h);
+    return h;
+}
+
+/// Everything else: NaN, +-inf, overflow, and the results near the ends of the range
+/// (subnormal included), where 2^e is applied by scale2 (one more rounding only for
+/// subnormal results: within 1 ulp of the subnormal grid).
+template <class F> SRL_NOINLINE constexpr F exp_slow(F x) noexcept {
+    using L = exp_limits<F>;
+    using T = typename L::table;
+    if (x != x) return x;                                   // NaN stays NaN
+    if (x > L::overflow) return std::numeric_limits<F>::infinity();
+    if (x < L::underflow) return F(0);
+    const exp_reduction<F> red = exp_reduce(x);
+    const int k = static_cast<int>(red.kd);
+    const int j = k & (T::size - 1);
+    const F hi = exp_table_hi<T, F>(j);
+    return scale2(hi + hi * (T::table[j].tail + red.p), (k - j) / T::size);
+}
+
+template <class F> constexpr F exp(F x) noexcept {
+    // |x| < fast, in one compare (false for NaN and +-inf; a rounding of x * x near the
+    // bound only sends a value the fast path would also handle to the slow path)
+    constexpr F fast2 = exp_limits<F>::fast * exp_limits<F>::fast;  // exact
+    if (SRL_LIKELY(x * x < fast2)) return exp_fast(x);
+    return exp_slow(x);
 }
 
 }  // namespace detail
 
-/// e^x in double precision.
-constexpr double exp(double x) noexcept {
-    if (x != x) return x;                                   // NaN stays NaN
-    if (x > 709.782712893383973096) return std::numeric_limits<double>::infinity();
-    if (x < -745.133219101941108420) return 0.0;
-    return detail::exp_table<double, detail::exp2_table_double, 6>(x);   // |r| <= 0.0055: r^7/7! < 2e-20
-}
+/// e^x in double precision: table of 2^(j/128), degree-5 polynomial.
+constexpr double exp(double x) noexcept { return detail::exp(x); }
 
-/// e^x in single precision.
-constexpr float exp(float x) noexcept {
-    if (x != x) return x;
-    if (x > 88.7228394f) return std::numeric_limits<float>::infinity();
-    if (x < -103.972084f) return 0.0f;
-    return detail::exp_table<float, detail::exp2_table_float, 4>(x);     // |r| <= 0.011: r^5/5! < 2e-12
-}
+/// e^x in single precision (float operations only): table of 2^(j/32), degree-3 polynomial.
+constexpr float exp(float x) noexcept { return detail::exp(x); }
 
 /// Natural logarithm in double precision. log(0) = -inf; negative or NaN input gives NaN.
 constexpr double log(double x) noexcept {

@@ -80,14 +80,6 @@ template <class F> constexpr F uniform_open01(Xoshiro128ss& g) noexcept {
     return static_cast<F>((g.next() >> 8) + 1U) * F(1.0 / 16777216.0);
 }
 
-#if defined(__GNUC__) || defined(__clang__)
-#define SRL_LIKELY(x) __builtin_expect(!!(x), 1)
-#define SRL_NOINLINE __attribute__((noinline))
-#else
-#define SRL_LIKELY(x) (x)
-#define SRL_NOINLINE
-#endif
-
 /// A standard normal deviate in float or double. Same bits for the same generator
 /// state on every IEEE-754 platform. One loop, inlined into the caller, so the
 /// generator's state can stay in registers: the fast path (~98.5% of draws) is one
