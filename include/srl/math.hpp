@@ -28,6 +28,13 @@
 #define SRL_LIKELY(x) (x)
 #define SRL_NOINLINE
 #endif
+#ifndef SRL_ALWAYS_INLINE  // also in random.hpp
+#if defined(__GNUC__) || defined(__clang__)
+#define SRL_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define SRL_ALWAYS_INLINE
+#endif
+#endif
 
 namespace srl::math {
 namespace detail {
@@ -126,7 +133,7 @@ template <class F> struct exp_reduction {
     F kd;       // k
     F p;        // e^r - 1
 };
-template <class F> constexpr exp_reduction<F> exp_reduce(F x) noexcept {
+template <class F> SRL_ALWAYS_INLINE constexpr exp_reduction<F> exp_reduce(F x) noexcept {
     using T = typename exp_limits<F>::table;
     const F shifted = x * T::inv_step + T::shift;
     const F kd = shifted - T::shift;
@@ -146,7 +153,7 @@ template <class F> constexpr exp_reduction<F> exp_reduce(F x) noexcept {
 /// log2 N)) plus k << (mantissa - log2 N), one integer add that puts e into the exponent
 /// field (the shift constant's high bits fall off the left end); in constant evaluation
 /// s = hi[j] * 2^e, the same value. One final rounding dominates the error.
-template <class F> constexpr F exp_fast(F x) noexcept {
+template <class F> SRL_ALWAYS_INLINE constexpr F exp_fast(F x) noexcept {
     using T = typename exp_limits<F>::table;
     using B = bits_of<F>;
     using U = typename B::uint;
