@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace {
@@ -164,6 +165,74 @@ TEST_CASE("float and double samplers draw the same deviates up to float rounding
         const float f = srl::ziggurat::standard_normal<float>(gf);
         REQUIRE(static_cast<double>(f) == Approx(d).epsilon(1e-5).margin(1e-6));
     }
+}
+
+// A straightforward transcription of the algorithm the sampler documents (Marsaglia &
+// Tsang's ziggurat with Doornik's bit split, Marsaglia's tail), written from the double
+// tables (srl::ziggurat::tables) without the sampler's float_tables, signed index or
+// out-of-line slow path: one 32-bit word u gives layer i = u & 0xFF, sign = bit 8 and
+// magnitude m = u >> 9; accept m * x[i] / 2^23 when m < k[i]; otherwise the tail (i = 0)
+// or the wedge test y < e^(-x^2/2) with y = f[i] + U (f[i+1] - f[i]), U = ((next >> 8) + 1) / 2^24;
+// reject: start again with a new word. The restructured sampler must give the same
+// bits and consume the same words.
+struct Paths {
+    long rectangle = 0, wedge_accept = 0, wedge_reject = 0, tail = 0;
+};
+template <class F> F transcribed_normal(srl::Xoshiro128ss& g, Paths& paths) {
+    const auto& t = srl::ziggurat::tables;
+    const auto uniform = [&g] { return static_cast<F>((g.next() >> 8) + 1U) * F(1.0 / 16777216.0); };
+    const F r = static_cast<F>(srl::ziggurat::r);
+    for (;;) {
+        const std::uint32_t u = g.next();
+        const std::uint32_t i = u & 0xFFU;
+        const bool negative = ((u >> 8) & 1U) != 0U;
+        const std::uint32_t m = u >> 9;
+        const F x = static_cast<F>(m) * static_cast<F>(t.x[i] / 8388608.0);
+        if (m < t.k[i]) {
+            ++paths.rectangle;
+            return negative ? -x : x;
+        }
+        if (i == 0U) {
+            ++paths.tail;
+            F a, b;
+            do {
+                a = -srl::math::log(uniform()) / r;
+                b = -srl::math::log(uniform());
+            } while (b + b < a * a);
+            return negative ? -(r + a) : r + a;
+        }
+        const F fi = static_cast<F>(t.f[i]);
+        const F y = fi + uniform() * (static_cast<F>(t.f[i + 1]) - fi);
+        if (y < srl::math::exp(F(-0.5) * x * x)) {
+            ++paths.wedge_accept;
+            return negative ? -x : x;
+        }
+        ++paths.wedge_reject;
+    }
+}
+
+template <class F> void check_against_transcription(std::uint64_t seed, long n) {
+    srl::Xoshiro128ss g(seed), h(seed);
+    Paths paths;
+    long differ = 0;
+    for (long d = 0; d < n; ++d) {
+        const F a = srl::ziggurat::standard_normal<F>(g);
+        const F b = transcribed_normal<F>(h, paths);
+        differ += std::memcmp(&a, &b, sizeof a) != 0;
+    }
+    INFO("paths: rectangle " << paths.rectangle << ", wedge accepted " << paths.wedge_accept << ", wedge rejected "
+                             << paths.wedge_reject << ", tail " << paths.tail);
+    CHECK(differ == 0);
+    for (unsigned w = 0; w < 4; ++w) CHECK(g.state(w) == h.state(w));  // the same words consumed
+    // every path was taken many times
+    CHECK(paths.wedge_accept > 1000);
+    CHECK(paths.wedge_reject > 1000);
+    CHECK(paths.tail > 100);
+}
+
+TEST_CASE("the sampler gives the bits of a plain transcription of the algorithm", "[random][ziggurat]") {
+    check_against_transcription<double>(2024, 2000000);
+    check_against_transcription<float>(77, 2000000);
 }
 
 }  // namespace

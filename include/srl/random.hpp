@@ -5,6 +5,16 @@
 
 #include <cstdint>
 
+// Forces inlining where a call would cost more than the body, and would put the
+// generator's state in memory (GCC at -Os does not inline next() on its own).
+#ifndef SRL_ALWAYS_INLINE
+#if defined(__GNUC__) || defined(__clang__)
+#define SRL_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define SRL_ALWAYS_INLINE
+#endif
+#endif
+
 namespace srl {
 
 /// SplitMix64 (Steele, Lea, Flood 2014): a 64-bit counter-based mixer, used to
@@ -43,7 +53,9 @@ public:
     static constexpr result_type min() noexcept { return 0U; }
     static constexpr result_type max() noexcept { return 0xFFFFFFFFU; }
 
-    constexpr result_type next() noexcept {
+    /// Always inlined (a dozen instructions), so a caller's local copy of the generator
+    /// can keep its four state words in registers.
+    SRL_ALWAYS_INLINE constexpr result_type next() noexcept {
         const std::uint32_t result = rotl(s_[1] * 5U, 7) * 9U;
         const std::uint32_t t = s_[1] << 9;
         s_[2] ^= s_[0];

@@ -74,7 +74,7 @@ template <class F> struct floating_traits {
     static constexpr F uniform01(std::uint32_t bits) noexcept {
         return static_cast<F>(bits >> 8) * F(1.0 / 16777216.0);  // 24 bits: exact in float and double
     }
-    static F standard_normal(Xoshiro128ss& g) noexcept { return ziggurat::standard_normal<F>(g); }
+    SRL_ALWAYS_INLINE static F standard_normal(Xoshiro128ss& g) noexcept { return ziggurat::standard_normal<F>(g); }
     using accumulator = F;
     static constexpr F widen(F x) noexcept { return x; }
     static constexpr F narrow_div_count(F sum, std::size_t n) noexcept { return sum / static_cast<F>(n); }

@@ -62,14 +62,16 @@ struct Thresholds {
 };
 inline constexpr Thresholds thresholds{};
 
-/// Per-floating-type copies of the tables the fast path reads.
+/// Per-floating-type copies of the tables the sampler reads.
 template <class F> struct FloatTables {
-    F w[layers];        // x[i] / 2^23: magnitude m -> abscissa
+    F ws[2 * layers];   // ws[s * 256 + i] = (1 - 2 s) x[i] / 2^23: magnitude m -> signed abscissa
     F f[layers + 1];
-    F sign[2];          // +1 for sign bit 0, -1 for 1
-    constexpr FloatTables() noexcept : w{}, f{}, sign{F(1), F(-1)} {
+    constexpr FloatTables() noexcept : ws{}, f{} {
         constexpr double inv_scale = 1.0 / static_cast<double>(std::uint32_t{1} << magnitude_bits);
-        for (std::size_t i = 0; i < layers; ++i) w[i] = static_cast<F>(tables.x[i] * inv_scale);
+        for (std::size_t i = 0; i < layers; ++i) {
+            ws[i] = static_cast<F>(tables.x[i] * inv_scale);
+            ws[layers + i] = -ws[i];
+        }
         for (std::size_t i = 0; i <= layers; ++i) f[i] = static_cast<F>(tables.f[i]);
     }
 };
@@ -80,23 +82,27 @@ template <class F> constexpr F uniform_open01(Xoshiro128ss& g) noexcept {
     return static_cast<F>((g.next() >> 8) + 1U) * F(1.0 / 16777216.0);
 }
 
-/// A standard normal deviate in float or double. Same bits for the same generator
-/// state on every IEEE-754 platform. One loop, inlined into the caller, so the
-/// generator's state can stay in registers: the fast path (~98.5% of draws) is one
-/// 32-bit draw, two table loads, a compare and two multiplies (the sign is a
-/// multiply by +-1: exact, and no branch to mispredict); the wedge and the tail
-/// (Marsaglia 1964) are the rare rest, retried with fresh bits on rejection.
-template <class F> inline F standard_normal(Xoshiro128ss& g) noexcept {
-    static_assert(sizeof(F) == 4 || sizeof(F) == 8, "floating-point sampler: float or double");
+namespace detail {
+
+/// What the slow path hands back: the deviate and the generator's new state.
+template <class F> struct NormalDraw {
+    F value;
+    Xoshiro128ss g;
+};
+
+/// The rest of a draw whose first word u missed the rectangle of its layer: the wedge
+/// test, the tail (Marsaglia 1964) in the base strip, and on rejection the whole
+/// algorithm again with fresh words. Out of line, with the generator by value in and
+/// out, so that its state never needs an address in the caller (it stays in
+/// registers on the fast path).
+template <class F> SRL_NOINLINE NormalDraw<F> standard_normal_slow(Xoshiro128ss g, std::uint32_t u) noexcept {
     constexpr const FloatTables<F>& t = float_tables<F>;
     constexpr F tail_start = static_cast<F>(r);
     for (;;) {
-        const std::uint32_t u = g.next();
         const std::uint32_t i = u & 0xFFU;
         const std::uint32_t m = u >> 9;
-        const F sign = t.sign[(u >> 8) & 1U];
-        const F x = static_cast<F>(m) * t.w[i];
-        if (SRL_LIKELY(m < thresholds.k[i])) return x * sign;
+        const F x = static_cast<F>(m) * t.ws[u & 0x1FFU];   // signed by bit 8
+        if (m < thresholds.k[i]) return {x, g};
         if (i == 0U) {
             F a = F(0);
             F b = F(0);
@@ -104,11 +110,31 @@ template <class F> inline F standard_normal(Xoshiro128ss& g) noexcept {
                 a = -math::log(uniform_open01<F>(g)) / tail_start;
                 b = -math::log(uniform_open01<F>(g));
             } while (b + b < a * a);
-            return (tail_start + a) * sign;
+            return {(u & 0x100U) != 0U ? -(tail_start + a) : tail_start + a, g};
         }
         const F y = t.f[i] + uniform_open01<F>(g) * (t.f[i + 1] - t.f[i]);
-        if (y < math::exp(F(-0.5) * x * x)) return x * sign;
+        if (y < math::exp(F(-0.5) * x * x)) return {x, g};
+        u = g.next();
     }
+}
+
+}  // namespace detail
+
+/// A standard normal deviate in float or double. Same bits for the same generator
+/// state on every IEEE-754 platform. Inlined into the caller: the fast path (~98.5% of
+/// draws) is one 32-bit draw, a threshold load and compare, a conversion and one
+/// multiply by a signed table entry (the sign bit is the 9th bit of the table index:
+/// m * (-w) = -(m * w) exactly, no branch and no multiply by +-1). The wedge and the
+/// tail are the out-of-line rest (detail::standard_normal_slow). Always inlined, also
+/// at -Os: a call would take the generator's address and keep its state in memory.
+template <class F> SRL_ALWAYS_INLINE inline F standard_normal(Xoshiro128ss& g) noexcept {
+    static_assert(sizeof(F) == 4 || sizeof(F) == 8, "floating-point sampler: float or double");
+    const std::uint32_t u = g.next();
+    const std::uint32_t m = u >> 9;
+    if (SRL_LIKELY(m < thresholds.k[u & 0xFFU])) return static_cast<F>(m) * float_tables<F>.ws[u & 0x1FFU];
+    const detail::NormalDraw<F> d = detail::standard_normal_slow<F>(g, u);
+    g = d.g;
+    return d.value;
 }
 
 }  // namespace ziggurat
