@@ -6,7 +6,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
+#include "srl/srl.hpp"
 #include "srl_fw/console.hpp"
 #include "srl_fw/csv.hpp"
 #include "srl_fw/runtime.hpp"
@@ -159,6 +161,50 @@ void test_file(const char* path) {
     check(!missing.open("/nonexistent/srl-no-such-file.csv"), "semihosting: opening a missing file fails");
 }
 
+// The core's finiteness check on this target (on a scalar FPU it is marks += x * 0, on the
+// others the exponent-carry bits): every value kind, inf and NaN in every position.
+template <class F> bool finiteness_marks_work() {
+    using tr = srl::scalar_traits<F>;
+    using lim = std::numeric_limits<F>;
+    volatile F kinds[] = {F(0), -F(0), F(1), -F(2.5), lim::max(), lim::lowest(), lim::min(), lim::denorm_min()};
+    F a[8] = {};
+    for (std::size_t i = 0; i < 8; ++i) a[i] = kinds[i];
+    bool ok = tr::all_finite(a, 8);
+    volatile F bad[] = {lim::infinity(), -lim::infinity(), lim::quiet_NaN()};
+    for (std::size_t b = 0; b < 3; ++b) {
+        for (std::size_t i = 0; i < 8; ++i) {
+            const F keep = a[i];
+            a[i] = bad[b];
+            ok = ok && !tr::all_finite(a, 8);
+            a[i] = keep;
+        }
+    }
+    return ok;
+}
+
+// An update that overflows float (eta_w = 3e38, eps = 100) is refused and changes nothing.
+bool overflow_is_refused() {
+    srl::Params<float> p;
+    p.eta_w = 3e38f;
+    using A = srl::SSRL<float, 2, 2, 2>;
+    static A agent(p, 3);
+    auto st = agent.state();
+    for (float& e : st.eps) e = 100.0f;
+    for (float& s : st.sigma) s = 1.0f;
+    if (agent.load_state(st) != srl::Status::ok) return false;
+    agent.act(std::array<float, 2>{0.5f, 0.5f});
+    const auto before = agent.state();
+    if (agent.learn(1.0f) != srl::Status::non_finite_update) return false;
+    const auto after = agent.state();
+    return after.w == before.w && after.v == before.v && after.sigma == before.sigma && after.eps == before.eps;
+}
+
+void test_core() {
+    check(finiteness_marks_work<float>(), "core: finiteness marks find inf and NaN (float)");
+    check(finiteness_marks_work<double>(), "core: finiteness marks find inf and NaN (double)");
+    check(overflow_is_refused(), "core: an overflowing float update is refused, state unchanged");
+}
+
 }  // namespace
 
 int main() {
@@ -173,6 +219,7 @@ int main() {
     test_text();
     test_csv();
     test_file(cmd.arg(1));
+    test_core();
     srl_fw::Line summary;
     summary.str("selftest: ").dec(static_cast<std::uint64_t>(failures)).str(" failures\n");
     out.write(summary);

@@ -307,16 +307,18 @@ private:
         }
         for (std::size_t i = 0; i < In; ++i) x_[i] = state[i];
         x_[In] = tr::one();  // the bias input, last
+        const T* const v = v_[bank_].data();  // read once: a call on a slow path would force reloads
+        const T* const w = w_[bank_].data();
         // hidden layer: net_k = (sum_i v_ik x_i) / I, y_k = logistic(lambda net_k)
         for (std::size_t k = 0; k < Hidden; ++k) {
             Sum sum{};
-            SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) sum += tr::widen(v_[bank_][k * fan_in + i] * x_[i]);
+            SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) sum += tr::widen(v[k * fan_in + i] * x_[i]);
             y_[k] = tr::logistic(params_.lambda * tr::narrow_div_count(sum, fan_in));
         }
         // eq. 1: net_j = (sum_k y_k (w_kj + eps_*)) / H, o_j = logistic(lambda net_j)
         for (std::size_t j = 0; j < Out; ++j) {
             Sum sum{};
-            SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) sum += tr::widen(y_[k] * (w_[bank_][j * Hidden + k] + eps_[sigma_index(j, k)]));
+            SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) sum += tr::widen(y_[k] * (w[j * Hidden + k] + eps_[sigma_index(j, k)]));
             o_[j] = tr::logistic(params_.lambda * tr::narrow_div_count(sum, Hidden));
         }
         pending_ = true;
@@ -330,7 +332,8 @@ private:
 
     void draw_noise() noexcept {
         Xoshiro128ss g = noise_rng_;  // a local copy the compiler can keep in registers
-        for (std::size_t s = 0; s < sigma_count; ++s) eps_[s] = sigma_[bank_][s] * tr::standard_normal(g);
+        const T* const sigma = sigma_[bank_].data();
+        for (std::size_t s = 0; s < sigma_count; ++s) eps_[s] = sigma[s] * tr::standard_normal(g);
         noise_rng_ = g;
     }
 

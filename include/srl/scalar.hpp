@@ -72,9 +72,10 @@ template <class F> struct floating_traits {
     ///  - bits (default): an exponent of all ones marks inf and NaN, and adding one unit
     ///    of the exponent's lowest bit to (bits & exponent mask) carries into the sign
     ///    position exactly then; the carries are ORed (and, add, or: vectorisable).
-    ///  - a scalar hardware FPU without vector unit (Cortex-M4F/M7): marks += x - x, which
-    ///    adds +0 exactly when x is finite and NaN otherwise (NaN sticks): two FPU
-    ///    instructions instead of a move to the integer side and three integer ones.
+    ///  - a scalar hardware FPU without vector unit (Cortex-M4F/M7): marks += x * 0, which
+    ///    adds a zero exactly when x is finite and NaN otherwise (0 * inf and 0 * NaN are
+    ///    NaN, and NaN sticks): one multiply-accumulate (vmla, not fused: -ffp-contract=off
+    ///    changes nothing here) instead of a move to the integer side and three integer ones.
     static constexpr bool fpu_marks =
 #if defined(__ARM_FP) && !defined(__ARM_NEON) && !defined(__aarch64__)
         (__ARM_FP & (sizeof(F) == 4 ? 4 : 8)) != 0;
@@ -84,7 +85,7 @@ template <class F> struct floating_traits {
     using finite_mark = std::conditional_t<fpu_marks, F, typename math::detail::bits_of<F>::uint>;
     static void add_finite_mark(finite_mark& marks, F x) noexcept {
         if constexpr (fpu_marks) {
-            marks = marks + (x - x);
+            marks = marks + x * F(0);
         } else {
             using B = math::detail::bits_of<F>;
             using U = finite_mark;
