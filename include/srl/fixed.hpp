@@ -66,13 +66,13 @@ public:
     explicit constexpr fixed(I n) noexcept : raw_(from_integer(n)) {}
 
     /// The number whose raw integer is r (value r / 2^FracBits).
-    static constexpr fixed from_raw(Rep r) noexcept {
+    SRL_FX_ALWAYS_INLINE static constexpr fixed from_raw(Rep r) noexcept {
         fixed f;
         f.raw_ = r;
         return f;
     }
     /// The raw integer (value * 2^FracBits).
-    constexpr Rep raw() const noexcept { return raw_; }
+    SRL_FX_ALWAYS_INLINE constexpr Rep raw() const noexcept { return raw_; }
 
     /// To a floating-point value (exact in double).
     template <class F, std::enable_if_t<std::is_floating_point_v<F>, int> = 0>
@@ -81,20 +81,43 @@ public:
     }
 
     // ---------------------------------------------------------------- arithmetic
-    constexpr fixed operator+() const noexcept { return *this; }
-    constexpr fixed operator-() const noexcept {
-        return from_raw(detail::fx::narrow<Overflow, Rep>(-static_cast<wide>(raw_)));
+    SRL_FX_ALWAYS_INLINE constexpr fixed operator+() const noexcept { return *this; }
+    SRL_FX_ALWAYS_INLINE constexpr fixed operator-() const noexcept {
+        if constexpr (sizeof(Rep) == 4) {
+            return from_raw(detail::fx::sub32<Overflow>(0, raw_));  // -lowest() saturates (or wraps)
+        } else {
+            return from_raw(detail::fx::narrow<Overflow, Rep>(-static_cast<wide>(raw_)));
+        }
     }
-    friend constexpr fixed operator+(fixed a, fixed b) noexcept {
-        return from_raw(detail::fx::narrow<Overflow, Rep>(static_cast<wide>(static_cast<wide>(a.raw_) + b.raw_)));
+    friend SRL_FX_ALWAYS_INLINE constexpr fixed operator+(fixed a, fixed b) noexcept {
+        if constexpr (sizeof(Rep) == 4) {
+            return from_raw(detail::fx::add32<Overflow>(a.raw_, b.raw_));  // no 64-bit intermediate
+        } else {
+            return from_raw(detail::fx::narrow<Overflow, Rep>(static_cast<wide>(static_cast<wide>(a.raw_) + b.raw_)));
+        }
     }
-    friend constexpr fixed operator-(fixed a, fixed b) noexcept {
-        return from_raw(detail::fx::narrow<Overflow, Rep>(static_cast<wide>(static_cast<wide>(a.raw_) - b.raw_)));
+    friend SRL_FX_ALWAYS_INLINE constexpr fixed operator-(fixed a, fixed b) noexcept {
+        if constexpr (sizeof(Rep) == 4) {
+            return from_raw(detail::fx::sub32<Overflow>(a.raw_, b.raw_));
+        } else {
+            return from_raw(detail::fx::narrow<Overflow, Rep>(static_cast<wide>(static_cast<wide>(a.raw_) - b.raw_)));
+        }
     }
-    friend constexpr fixed operator*(fixed a, fixed b) noexcept {
-        // |a b| <= 2^(2 digits) fits the wide type; round, then narrow.
-        const wide p = static_cast<wide>(static_cast<wide>(a.raw_) * static_cast<wide>(b.raw_));
-        return from_raw(detail::fx::narrow<Overflow, Rep>(detail::fx::shr_round<Rounding>(p, FracBits)));
+    friend SRL_FX_ALWAYS_INLINE constexpr fixed operator*(fixed a, fixed b) noexcept {
+        if constexpr (sizeof(Rep) == 4 && SRL_FX_NO_LONG_MULTIPLY && FracBits > 0) {
+            // no 32 x 32 -> 64 multiply instruction: the same result from 16-bit halves, on words
+            return from_raw(detail::fx::mul_shr_words<Overflow, Rounding, FracBits>(a.raw_, b.raw_));
+        } else if constexpr (sizeof(Rep) <= 2 && FracBits > 0 && std::is_same_v<Rounding, nearest>) {
+            // |a b| <= 2^(2 digits) <= 2^30 in 32 bits, so a b + 2^(F-1) does not overflow:
+            // floor((a b + 2^(F-1)) / 2^F) is floor(a b / 2^F) + bit F-1, in two instructions.
+            const wide p = static_cast<wide>(static_cast<wide>(a.raw_) * static_cast<wide>(b.raw_));
+            return from_raw(detail::fx::narrow<Overflow, Rep>(
+                detail::fx::shr_floor(static_cast<wide>(p + (wide{1} << (FracBits - 1))), FracBits)));
+        } else {
+            // |a b| <= 2^(2 digits) fits the wide type; round, then narrow.
+            const wide p = static_cast<wide>(static_cast<wide>(a.raw_) * static_cast<wide>(b.raw_));
+            return from_raw(detail::fx::narrow<Overflow, Rep>(detail::fx::shr_round<Rounding>(p, FracBits)));
+        }
     }
     friend constexpr fixed operator/(fixed a, fixed b) noexcept {
         if (b.raw_ == 0) {
@@ -110,18 +133,18 @@ public:
         }
         return from_raw(detail::fx::narrow<Overflow, Rep>(detail::fx::div_round<Rounding>(num, den)));
     }
-    constexpr fixed& operator+=(fixed b) noexcept { return *this = *this + b; }
-    constexpr fixed& operator-=(fixed b) noexcept { return *this = *this - b; }
-    constexpr fixed& operator*=(fixed b) noexcept { return *this = *this * b; }
+    SRL_FX_ALWAYS_INLINE constexpr fixed& operator+=(fixed b) noexcept { return *this = *this + b; }
+    SRL_FX_ALWAYS_INLINE constexpr fixed& operator-=(fixed b) noexcept { return *this = *this - b; }
+    SRL_FX_ALWAYS_INLINE constexpr fixed& operator*=(fixed b) noexcept { return *this = *this * b; }
     constexpr fixed& operator/=(fixed b) noexcept { return *this = *this / b; }
 
     // ---------------------------------------------------------------- comparison
-    friend constexpr bool operator==(fixed a, fixed b) noexcept { return a.raw_ == b.raw_; }
-    friend constexpr bool operator!=(fixed a, fixed b) noexcept { return a.raw_ != b.raw_; }
-    friend constexpr bool operator<(fixed a, fixed b) noexcept { return a.raw_ < b.raw_; }
-    friend constexpr bool operator<=(fixed a, fixed b) noexcept { return a.raw_ <= b.raw_; }
-    friend constexpr bool operator>(fixed a, fixed b) noexcept { return a.raw_ > b.raw_; }
-    friend constexpr bool operator>=(fixed a, fixed b) noexcept { return a.raw_ >= b.raw_; }
+    friend SRL_FX_ALWAYS_INLINE constexpr bool operator==(fixed a, fixed b) noexcept { return a.raw_ == b.raw_; }
+    friend SRL_FX_ALWAYS_INLINE constexpr bool operator!=(fixed a, fixed b) noexcept { return a.raw_ != b.raw_; }
+    friend SRL_FX_ALWAYS_INLINE constexpr bool operator<(fixed a, fixed b) noexcept { return a.raw_ < b.raw_; }
+    friend SRL_FX_ALWAYS_INLINE constexpr bool operator<=(fixed a, fixed b) noexcept { return a.raw_ <= b.raw_; }
+    friend SRL_FX_ALWAYS_INLINE constexpr bool operator>(fixed a, fixed b) noexcept { return a.raw_ > b.raw_; }
+    friend SRL_FX_ALWAYS_INLINE constexpr bool operator>=(fixed a, fixed b) noexcept { return a.raw_ >= b.raw_; }
 
 private:
     static constexpr wide scale_wide() noexcept { return static_cast<wide>(wide{1} << FracBits); }

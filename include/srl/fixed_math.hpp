@@ -143,7 +143,7 @@ template <class U> SRL_FX_ALWAYS_INLINE constexpr U reciprocal(std::size_t n, in
 
 /// |x|. Under saturate abs(lowest()) is max(); under wrap it stays lowest().
 template <class Rep, int F, class O, class R>
-constexpr fixed<Rep, F, O, R> abs(fixed<Rep, F, O, R> x) noexcept {
+SRL_FX_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> abs(fixed<Rep, F, O, R> x) noexcept {
     return x.raw() < 0 ? -x : x;
 }
 
@@ -160,6 +160,10 @@ SRL_FX_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> div_count(fixed<Rep, F, O, R>
     if (n == 0U) return x / T{};
     constexpr int k = std::numeric_limits<Rep>::digits + 1;            // 32 for int32_t, 16 for int16_t
     const auto r = static_cast<W>(qmath::reciprocal<UW>(n, k));        // <= 2^digits
+    if constexpr (sizeof(Rep) == 4 && SRL_FX_NO_LONG_MULTIPLY) {
+        // no 64-bit multiply instruction: on words (r < 2^31 for n >= 3; n == 2 is r = 2^31)
+        if (n != 2U) return T::from_raw(detail::fx::mul_shr_words<O, R, k>(x.raw(), static_cast<std::int32_t>(r)));
+    }
     const auto p = static_cast<W>(static_cast<W>(x.raw()) * r);        // |p| <= 2^(2 digits)
     return T::from_raw(detail::fx::narrow<O, Rep>(detail::fx::shr_round<R>(p, k)));
 }

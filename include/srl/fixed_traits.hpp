@@ -86,10 +86,10 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
         return T::from_raw(detail::fx::narrow<O, Rep>(detail::fx::div_round<R>(n, d)));
     }
     /// x / n by the constant reciprocal of n (fixed_math.hpp).
-    static constexpr T div_count(T x, std::size_t n) noexcept { return srl::div_count(x, n); }
+    SRL_FX_ALWAYS_INLINE static constexpr T div_count(T x, std::size_t n) noexcept { return srl::div_count(x, n); }
     /// a / b rounded by the policy; b == 0 saturates by the sign of a (never traps).
     static constexpr T div(T a, T b) noexcept { return a / b; }
-    static constexpr T abs(T x) noexcept { return srl::abs(x); }
+    SRL_FX_ALWAYS_INLINE static constexpr T abs(T x) noexcept { return srl::abs(x); }
     static constexpr T logistic(T z) noexcept { return srl::logistic(z); }
     static constexpr bool is_finite(T) noexcept { return true; }
     static constexpr bool all_finite(const T*, std::size_t) noexcept { return true; }
@@ -119,7 +119,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     /// 32-bit raw value (q4_12: q20_12), so that sums of up to ~40 (3x3, H = 20) do not clamp
     /// at the 16-bit range before the division brings them back; 32-bit formats keep T.
     using accumulator = std::conditional_t<(sizeof(Rep) < 4), fixed<std::int32_t, F, O, R>, T>;
-    static constexpr accumulator widen(T x) noexcept {
+    SRL_FX_ALWAYS_INLINE static constexpr accumulator widen(T x) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
             return x;
         } else {
@@ -127,7 +127,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
         }
     }
     /// sum / n (the constant reciprocal of n), then saturated into T.
-    static constexpr T narrow_div_count(accumulator sum, std::size_t n) noexcept {
+    SRL_FX_ALWAYS_INLINE static constexpr T narrow_div_count(accumulator sum, std::size_t n) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
             return srl::div_count(sum, n);
         } else {

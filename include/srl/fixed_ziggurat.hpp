@@ -61,6 +61,12 @@ template <int = 0>
 SRL_NOINLINE NormalQ28 standard_normal_q28_slow(Xoshiro128ss& g, std::uint32_t i, std::uint32_t x, bool negative) noexcept;
 }  // namespace detail
 
+/// x = m x[i] / 2^23 in Q.28, rounded to nearest: Q.0 * Q.30 = Q.53 (< 2^55), to Q.28. The
+/// product without a 64-bit multiply instruction where the target has none (umul_wide).
+SRL_FX_ALWAYS_INLINE constexpr std::uint32_t layer_abscissa_q28(std::uint32_t m, std::uint32_t x_q30) noexcept {
+    return static_cast<std::uint32_t>(srl::detail::fx::ushr_round(srl::detail::fx::umul_wide(m, x_q30), 25));
+}
+
 /// The integer ziggurat: a standard normal deviate, integer operations only. The fast
 /// path (~98.5% of draws) is one word, a compare, and one 32 x 32 -> 64-bit multiply.
 inline NormalQ28 standard_normal_q28(Xoshiro128ss& g) noexcept {
@@ -68,12 +74,36 @@ inline NormalQ28 standard_normal_q28(Xoshiro128ss& g) noexcept {
     const std::uint32_t i = u & 0xFFU;                // layer: low 8 bits
     const bool negative = (u & 0x100U) != 0U;         // sign: bit 8
     const std::uint32_t m = u >> 9;                   // magnitude: top 23 bits
-    // x = m x[i] / 2^23: Q.0 * Q.30 = Q.53 (< 2^55), to Q.28
-    const auto x = static_cast<std::uint32_t>(
-        srl::detail::fx::ushr_round(static_cast<std::uint64_t>(m) * int_tables.x[i], 25));
+    const std::uint32_t x = layer_abscissa_q28(m, int_tables.x[i]);
     if (SRL_LIKELY(m < thresholds.k[i])) return NormalQ28{x, negative};  // inside the layer's rectangle
     return detail::standard_normal_q28_slow<>(g, i, x, negative);
 }
+
+namespace detail {
+/// The largest fast-path deviate in Q.28 (m < k[i] in layer i: below r).
+constexpr std::uint32_t fast_path_max_q28() noexcept {
+    std::uint32_t best = 0;
+    for (std::size_t i = 0; i < layers; ++i) {
+        if (thresholds.k[i] == 0U) continue;
+        const auto x = static_cast<std::uint32_t>(
+            srl::detail::fx::ushr_round(static_cast<std::uint64_t>(thresholds.k[i] - 1U) * int_tables.x[i], 25));
+        if (x > best) best = x;
+    }
+    return best;
+}
+inline constexpr std::uint32_t fast_path_max = fast_path_max_q28();
+
+/// A Q.28 magnitude rounded to nearest into F fraction bits, saturating at max_raw.
+template <int F> constexpr std::uint64_t round_q28_to(std::uint32_t q28, std::uint64_t max_raw) noexcept {
+    std::uint64_t mag = q28;
+    if constexpr (F <= 28) {
+        mag = srl::detail::fx::ushr_round(mag, 28 - F);
+    } else {
+        mag <<= (F - 28);
+    }
+    return mag > max_raw ? max_raw : mag;
+}
+}  // namespace detail
 
 template <int>
 SRL_NOINLINE NormalQ28 detail::standard_normal_q28_slow(Xoshiro128ss& g, std::uint32_t i, std::uint32_t x,
@@ -101,26 +131,47 @@ SRL_NOINLINE NormalQ28 detail::standard_normal_q28_slow(Xoshiro128ss& g, std::ui
         i = u & 0xFFU;
         negative = (u & 0x100U) != 0U;
         const std::uint32_t m = u >> 9;
-        x = static_cast<std::uint32_t>(srl::detail::fx::ushr_round(static_cast<std::uint64_t>(m) * t.x[i], 25));
+        x = layer_abscissa_q28(m, t.x[i]);
         if (m < thresholds.k[i]) return NormalQ28{x, negative};
     }
 }
 
 /// A standard normal deviate in fixed-point type Fx (an srl::fixed): the Q.28 deviate
 /// rounded to nearest, saturating at max() (only for formats whose range is below 8.2).
-template <class Fx> Fx standard_normal_fixed(Xoshiro128ss& g) noexcept {
+///
+/// The fast path is written out here: one word, one compare, one 32 x 32 -> 64-bit product
+/// (from 16-bit halves on a Cortex-M0: detail::fx::umul_wide) and one rounding. Its two
+/// roundings, m x[i] / 2^25 to Q.28 and then to F bits, are one:
+/// floor((floor((P + 2^24) / 2^25) + 2^(27-F)) / 2^(28-F)) = floor((P + 2^24 + 2^(52-F)) / 2^(53-F))
+/// for P = m x[i] (nested floor divisions by integers), so the result is the same bits as
+/// rounding standard_normal_q28()'s value.
+template <class Fx> SRL_FX_ALWAYS_INLINE Fx standard_normal_fixed(Xoshiro128ss& g) noexcept {
     using Rep = typename Fx::rep;
     constexpr int F = Fx::frac_bits;
-    const NormalQ28 n = standard_normal_q28(g);
-    std::uint64_t mag = n.magnitude;
-    if constexpr (F <= 28) {
-        mag = srl::detail::fx::ushr_round(mag, 28 - F);
-    } else {
-        mag <<= (F - 28);
-    }
     constexpr auto max = static_cast<std::uint64_t>(std::numeric_limits<Rep>::max());
-    const Rep raw = static_cast<Rep>(mag > max ? max : mag);
-    return Fx::from_raw(n.negative ? static_cast<Rep>(-raw) : raw);
+    const std::uint32_t u = g.next();
+    const std::uint32_t i = u & 0xFFU;                // layer: low 8 bits
+    bool negative = (u & 0x100U) != 0U;               // sign: bit 8
+    const std::uint32_t m = u >> 9;                   // magnitude: top 23 bits
+    const std::uint32_t xi = int_tables.x[i];
+    std::uint64_t mag = 0;
+    if (SRL_LIKELY(m < thresholds.k[i])) {            // inside the layer's rectangle
+        if constexpr (F < 28) {
+            constexpr std::uint64_t half = (std::uint64_t{1} << 24) + (std::uint64_t{1} << (52 - F));
+            mag = (srl::detail::fx::umul_wide(m, xi) + half) >> (53 - F);
+            if constexpr (detail::round_q28_to<F>(detail::fast_path_max, ~std::uint64_t{0}) > max) {
+                if (mag > max) mag = max;
+            }
+        } else {
+            mag = detail::round_q28_to<F>(layer_abscissa_q28(m, xi), max);
+        }
+    } else {
+        const NormalQ28 n = detail::standard_normal_q28_slow<>(g, i, layer_abscissa_q28(m, xi), negative);
+        negative = n.negative;
+        mag = detail::round_q28_to<F>(n.magnitude, max);
+    }
+    const Rep raw = static_cast<Rep>(mag);
+    return Fx::from_raw(negative ? static_cast<Rep>(-raw) : raw);
 }
 
 }  // namespace ziggurat
