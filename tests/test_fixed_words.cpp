@@ -144,8 +144,9 @@ TEST_CASE("fixed words: saturate_to clamps every value of a wide sweep as the co
 
 // The fast path of standard_normal_fixed rounds m x[i] once; standard_normal_q28 rounds it to
 // Q.28 and the caller to the format. Both for every layer, on every 61st magnitude of the
-// fast range and its last 64 (the exhaustive sweep of all 2^31 (layer, m) pairs was run once
-// in Release: no difference).
+// fast range and its last 64; also fast_deviate_digits (the Cortex-M0's 32-bit form) for
+// F <= 20. (An exhaustive sweep of all 2^31 (layer, m) pairs, q4_12 and q16_16, was run once
+// in Release: no difference.)
 template <int F> void check_one_rounding() {
     constexpr std::uint64_t half = (std::uint64_t{1} << 24) + (std::uint64_t{1} << (52 - F));
     std::uint64_t checked = 0;
@@ -159,6 +160,9 @@ template <int F> void check_one_rounding() {
             const std::uint64_t twice = fx::ushr_round(static_cast<std::uint64_t>(srl::ziggurat::layer_abscissa_q28(m, x)), 28 - F);
             ++checked;
             if (once != twice) ++bad;
+            if constexpr (F <= 20) {
+                if (srl::ziggurat::detail::fast_deviate_digits<F>(m, x) != twice) ++bad;  // the Cortex-M0 digits
+            }
         };
         for (std::uint32_t m = 0; m < k; m += 61U) one(m);
         for (std::uint32_t m = k > 64U ? k - 64U : 0U; m < k; ++m) one(m);

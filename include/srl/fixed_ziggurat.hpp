@@ -93,6 +93,32 @@ constexpr std::uint32_t fast_path_max_q28() noexcept {
 }
 inline constexpr std::uint32_t fast_path_max = fast_path_max_q28();
 
+/// The largest abscissa in Q.30 (x[0]) and its top 16 bits.
+constexpr std::uint32_t max_x_q30() noexcept {
+    std::uint32_t best = 0;
+    for (std::size_t i = 0; i < layers; ++i) best = int_tables.x[i] > best ? int_tables.x[i] : best;
+    return best;
+}
+/// floor((m X + 2^24 + 2^(52-F)) / 2^(53-F)) for m < 2^23, X <= max_x_q30() and F <= 20, in
+/// 32-bit arithmetic: the fast path's deviate without a 64-bit product (Cortex-M0). With
+/// m = mh 2^16 + ml and X = Xh 2^16 + Xl (16-bit digits, mh < 2^7), m X + 2^24 =
+/// mh Xh 2^32 + u 2^16 + (ml Xl mod 2^16) with u = ml Xh + mh Xl + floor(ml Xl / 2^16) + 2^8,
+/// and u < 2^32 for every X of the table (checked below), so floor((m X + 2^24) / 2^32) =
+/// mh Xh + floor(u / 2^16), exactly. Four 16 x 16 -> 32-bit muls.
+template <int F> SRL_FX_ALWAYS_INLINE constexpr std::uint32_t fast_deviate_digits(std::uint32_t m, std::uint32_t x) noexcept {
+    static_assert(F <= 20, "fast_deviate_digits: 2^(52-F) must be a multiple of 2^32");
+    const std::uint32_t ml = m & 0xFFFFU;
+    const std::uint32_t mh = m >> 16;
+    const std::uint32_t xl = x & 0xFFFFU;
+    const std::uint32_t xh = x >> 16;
+    const std::uint32_t u = ml * xh + mh * xl + ((ml * xl) >> 16) + (std::uint32_t{1} << 8);
+    const std::uint32_t hi = mh * xh + (u >> 16);                 // floor((m X + 2^24) / 2^32)
+    return (hi + (std::uint32_t{1} << (20 - F))) >> (21 - F);
+}
+// u's largest value: ml, mh at their maxima, X at the table's largest abscissa.
+static_assert(std::uint64_t{0xFFFF} * (max_x_q30() >> 16) + std::uint64_t{0x7F} * 0xFFFF + 0xFFFF + 256 < (std::uint64_t{1} << 32),
+              "fast_deviate_digits: u must fit 32 bits");
+
 /// A Q.28 magnitude rounded to nearest into F fraction bits, saturating at max_raw.
 template <int F> constexpr std::uint64_t round_q28_to(std::uint32_t q28, std::uint64_t max_raw) noexcept {
     std::uint64_t mag = q28;
@@ -157,8 +183,12 @@ template <class Fx> SRL_FX_ALWAYS_INLINE Fx standard_normal_fixed(Xoshiro128ss& 
     std::uint64_t mag = 0;
     if (SRL_LIKELY(m < thresholds.k[i])) {            // inside the layer's rectangle
         if constexpr (F < 28) {
-            constexpr std::uint64_t half = (std::uint64_t{1} << 24) + (std::uint64_t{1} << (52 - F));
-            mag = (srl::detail::fx::umul_wide(m, xi) + half) >> (53 - F);
+            if constexpr (SRL_FX_NO_LONG_MULTIPLY && F <= 20) {
+                mag = detail::fast_deviate_digits<F>(m, xi);
+            } else {
+                constexpr std::uint64_t half = (std::uint64_t{1} << 24) + (std::uint64_t{1} << (52 - F));
+                mag = (srl::detail::fx::umul_wide(m, xi) + half) >> (53 - F);
+            }
             if constexpr (detail::round_q28_to<F>(detail::fast_path_max, ~std::uint64_t{0}) > max) {
                 if (mag > max) mag = max;
             }
