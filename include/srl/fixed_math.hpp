@@ -31,8 +31,9 @@ namespace qmath {
 /// round(x * c / 2^s) for x < 2^48, c < 2^32, 24 <= s < 64, without a 128-bit product
 /// (|error| <= 1 unit of the result).
 constexpr std::uint64_t mul_shr(std::uint64_t x, std::uint32_t c, int s) noexcept {
-    const std::uint64_t hi = (x >> 24) * c;                  // < 2^56
-    const std::uint64_t lo = (x & 0xFFFFFFU) * c;            // < 2^56
+    // x >> 24 < 2^24: both factors fit 32 bits (umul_wide: no __aeabi_lmul on a Cortex-M0)
+    const std::uint64_t hi = srl::detail::fx::umul_wide(static_cast<std::uint32_t>(x >> 24), c);        // < 2^56
+    const std::uint64_t lo = srl::detail::fx::umul_wide(static_cast<std::uint32_t>(x & 0xFFFFFFU), c);  // < 2^56
     return srl::detail::fx::ushr_round(hi + srl::detail::fx::ushr_round(lo, 24), s - 24);
 }
 
@@ -68,13 +69,17 @@ inline constexpr std::uint32_t ln2_q31 = static_cast<std::uint32_t>(detail::roun
 /// round(e^-t * 2^31) for t = t_q28 / 2^28 in [0, 16): 2^-(n + f) with n integer,
 /// 2^-f by a degree-11 polynomial in Q.31.
 constexpr std::uint32_t exp_neg_q31(std::uint32_t t_q28) noexcept {
-    const std::uint64_t e = static_cast<std::uint64_t>(t_q28) * log2e_q31;  // t log2(e) in Q.59, < 2^64
+    const std::uint64_t e = srl::detail::fx::umul_wide(t_q28, log2e_q31);   // t log2(e) in Q.59, < 2^64
     const auto n = static_cast<int>(e >> 59);                               // <= 23
     const auto f = static_cast<std::int64_t>((e >> 28) & 0x7FFFFFFFU);      // fraction, Q.31
     const auto& c = detail::exp2_neg_coefficients.c;
     std::int64_t p = c[detail::Exp2NegCoefficients::degree];
     for (int k = detail::Exp2NegCoefficients::degree - 1; k >= 0; --k) {
-        p = c[k] + srl::detail::fx::shr_round<nearest>(static_cast<std::int64_t>(f * p), 31);  // |f p| < 2^62
+        // |p| < 2^31 here (|p_k| < ln 2 2^31 for k >= 1), f < 2^31: a 32 x 32 -> 64 product
+        const std::int32_t p32 = srl::detail::fx::wrap_to<std::int32_t>(p);
+        const std::int64_t fp = p == p32 ? srl::detail::fx::mul_wide(static_cast<std::int32_t>(f), p32)
+                                         : static_cast<std::int64_t>(f * p);
+        p = c[k] + srl::detail::fx::shr_round<nearest>(fp, 31);  // |f p| < 2^62
     }
     // p = 2^-f in Q.31, in (2^30, 2^31]
     return static_cast<std::uint32_t>(srl::detail::fx::ushr_round(static_cast<std::uint64_t>(p), n));

@@ -142,14 +142,15 @@ SRL_NOINLINE NormalQ28 detail::standard_normal_q28_slow(Xoshiro128ss& g, std::ui
             do {
                 a = qmath::mul_shr(qmath::neg_log_q28(uniform_open01_u24(g)), inv_r_q32, 32);
                 b = qmath::neg_log_q28(uniform_open01_u24(g));
-            } while ((b << 29) < a * a);                  // 2b < a^2 in Q.56 (both < 2^62)
+            } while ((b << 29) < srl::detail::fx::umul_wide(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a)));  // 2b < a^2 in Q.56 (a < 2^31)
             return NormalQ28{static_cast<std::uint32_t>(r_q28 + a), negative};
         }
         // the wedge: y = f[i] + U (f[i+1] - f[i]) in Q.31 against e^(-x^2/2)
         const std::uint64_t fi = t.f[i];
         const std::uint64_t span = t.f[i + 1U] - t.f[i];
-        const auto y = static_cast<std::uint32_t>(fi + srl::detail::fx::ushr_round(uniform_open01_u24(g) * span, 24));
-        const std::uint64_t x2 = static_cast<std::uint64_t>(x) * x;  // Q.56; x < r here, so < 2^60
+        const auto y = static_cast<std::uint32_t>(
+            fi + srl::detail::fx::ushr_round(srl::detail::fx::umul_wide(uniform_open01_u24(g), static_cast<std::uint32_t>(span)), 24));
+        const std::uint64_t x2 = srl::detail::fx::umul_wide(x, x);  // Q.56; x < r here, so < 2^60
         const auto half_x2 = static_cast<std::uint32_t>(srl::detail::fx::ushr_round(x2, 29));  // x^2 / 2 in Q.28
         if (y < qmath::exp_neg_q31(half_x2)) return NormalQ28{x, negative};
         // rejected: a fresh word, as the fast path reads it
