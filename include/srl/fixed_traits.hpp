@@ -118,7 +118,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     /// The forward pass's sums before the division by I or H: in the same Q format with a
     /// 32-bit raw value (q4_12: q20_12), so that sums of up to ~40 (3x3, H = 20) do not clamp
     /// at the 16-bit range before the division brings them back; 32-bit formats keep T.
-    using accumulator = std::conditional_t<(sizeof(Rep) < 4), fixed<std::int32_t, F, O, R>, T>;
+    using accumulator = std::conditional_t<(sizeof(Rep) < 4), fixed<std::int32_t, F, wrap, R>, T>;
     SRL_FX_ALWAYS_INLINE static constexpr accumulator widen(T x) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
             return x;
