@@ -76,10 +76,14 @@ constexpr std::uint32_t exp_neg_q31(std::uint32_t t_q28) noexcept {
     std::int64_t p = c[detail::Exp2NegCoefficients::degree];
     for (int k = detail::Exp2NegCoefficients::degree - 1; k >= 0; --k) {
         // |p| < 2^31 here (|p_k| < ln 2 2^31 for k >= 1), f < 2^31: a 32 x 32 -> 64 product
+        // (round(f p / 2^31) fits 32 bits: on words, without a 64-bit multiply or shift, where
+        // the target has no long multiply)
         const std::int32_t p32 = srl::detail::fx::wrap_to<std::int32_t>(p);
-        const std::int64_t fp = p == p32 ? srl::detail::fx::mul_wide(static_cast<std::int32_t>(f), p32)
-                                         : static_cast<std::int64_t>(f * p);
-        p = c[k] + srl::detail::fx::shr_round<nearest>(fp, 31);  // |f p| < 2^62
+        if (SRL_FX_NO_LONG_MULTIPLY && p == p32) {
+            p = c[k] + srl::detail::fx::mul_shr_words<saturate, nearest, 31>(static_cast<std::int32_t>(f), p32);
+        } else {
+            p = c[k] + srl::detail::fx::shr_round<nearest>(static_cast<std::int64_t>(f * p), 31);  // |f p| < 2^62
+        }
     }
     // p = 2^-f in Q.31, in (2^30, 2^31]
     return static_cast<std::uint32_t>(srl::detail::fx::ushr_round(static_cast<std::uint64_t>(p), n));
