@@ -298,10 +298,14 @@ def report(results, o2_results, names, machines, elapsed):
                  f"instructions per trial ({a['per_act']:,.0f} in act()) and q4_12 {b['per_trial']:,.0f} "
                  f"({b['per_act']:,.0f}): q4_12 costs {b['per_trial'] / a['per_trial']:.2f}x q16_16's. "
                  f"The Agent is {b['agent']:,} B in q4_12 against {a['agent']:,} B in q16_16 (16-bit values); "
-                 f"q16_16 is slower because every product needs a 32 x 32 -> 64-bit multiply, a libgcc call "
-                 f"(`__aeabi_lmul`) on the M0, where q4_12's fits in one `muls`. Flash {b['flash']:,} B against {a['flash']:,} B, static RAM {b['ram']:,} B against {a['ram']:,} B. "
+                 f"q16_16 is slower because every product is a 32 x 32 -> 64-bit multiply, which the M0 has no "
+                 f"instruction for: srl forms it from four 16 x 16 -> 32-bit `muls` on 32-bit words "
+                 f"(`SRL_FX_NO_LONG_MULTIPLY`, docs/FIXED_POINT.md; a libgcc `__aeabi_lmul` call would be ~60 "
+                 f"instructions), where q4_12's is one `muls`. Flash {b['flash']:,} B against {a['flash']:,} B, "
+                 f"static RAM {b['ram']:,} B against {a['ram']:,} B. "
                  f"A normal draw costs {b['per_normal']:.1f} and {a['per_normal']:.1f} instructions "
-                 f"(the same Q.28 integer ziggurat, then a rounding to the format).")
+                 f"(the same integer ziggurat; its fast path is one word, one compare, the four-`muls` product "
+                 f"and one rounding to the format).")
         L.append("")
     L.append("## How these were measured")
     L.append("")
