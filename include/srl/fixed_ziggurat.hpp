@@ -80,6 +80,12 @@ inline NormalQ28 standard_normal_q28(Xoshiro128ss& g) noexcept {
 }
 
 namespace detail {
+/// The slow path from the fast path's word u (which failed m < k[i]).
+template <int = 0> SRL_NOINLINE NormalQ28 standard_normal_q28_from_word(Xoshiro128ss& g, std::uint32_t u) noexcept {
+    const std::uint32_t i = u & 0xFFU;
+    return standard_normal_q28_slow<>(g, i, layer_abscissa_q28(u >> 9, int_tables.x[i]), (u & 0x100U) != 0U);
+}
+
 /// The largest fast-path deviate in Q.28 (m < k[i] in layer i: below r).
 constexpr std::uint32_t fast_path_max_q28() noexcept {
     std::uint32_t best = 0;
@@ -178,11 +184,12 @@ template <class Fx> SRL_FX_ALWAYS_INLINE Fx standard_normal_fixed(Xoshiro128ss& 
     constexpr auto max = static_cast<std::uint64_t>(std::numeric_limits<Rep>::max());
     const std::uint32_t u = g.next();
     const std::uint32_t i = u & 0xFFU;                // layer: low 8 bits
-    bool negative = (u & 0x100U) != 0U;               // sign: bit 8
     const std::uint32_t m = u >> 9;                   // magnitude: top 23 bits
-    const std::uint32_t xi = int_tables.x[i];
+    bool negative = false;
     std::uint64_t mag = 0;
     if (SRL_LIKELY(m < thresholds.k[i])) {            // inside the layer's rectangle
+        const std::uint32_t xi = int_tables.x[i];
+        negative = (u & 0x100U) != 0U;                // sign: bit 8
         if constexpr (F < 28) {
             if constexpr (SRL_FX_NO_LONG_MULTIPLY && F <= 20) {
                 mag = detail::fast_deviate_digits<F>(m, xi);
@@ -197,7 +204,8 @@ template <class Fx> SRL_FX_ALWAYS_INLINE Fx standard_normal_fixed(Xoshiro128ss& 
             mag = detail::round_q28_to<F>(layer_abscissa_q28(m, xi), max);
         }
     } else {
-        const NormalQ28 n = detail::standard_normal_q28_slow<>(g, i, layer_abscissa_q28(m, xi), negative);
+        // only the word crosses the branch (the fast path keeps nothing else live for it)
+        const NormalQ28 n = detail::standard_normal_q28_from_word<>(g, u);
         negative = n.negative;
         mag = detail::round_q28_to<F>(n.magnitude, max);
     }
