@@ -106,7 +106,8 @@ public:
     friend SRL_FX_ALWAYS_INLINE constexpr fixed operator*(fixed a, fixed b) noexcept {
         if constexpr (sizeof(Rep) == 4 && SRL_FX_NO_LONG_MULTIPLY && FracBits > 0) {
             // no 32 x 32 -> 64 multiply instruction: the same result from 16-bit halves, on words
-            return from_raw(detail::fx::mul_shr_words<Overflow, Rounding, FracBits>(a.raw_, b.raw_));
+            // (a call: inline at every product it costs too much flash; see mul_shr_words_call)
+            return from_raw(detail::fx::mul_shr_words_call<Overflow, Rounding, FracBits>(a.raw_, b.raw_));
         } else if constexpr (sizeof(Rep) <= 2 && FracBits > 0 && std::is_same_v<Rounding, nearest>) {
             // |a b| <= 2^(2 digits) <= 2^30 in 32 bits, so a b + 2^(F-1) does not overflow:
             // floor((a b + 2^(F-1)) / 2^F) is floor(a b / 2^F) + bit F-1, in two instructions.

@@ -20,10 +20,12 @@
 #define SRL_FX_ALWAYS_INLINE __attribute__((always_inline)) inline
 #define SRL_FX_LIKELY(x) __builtin_expect(!!(x), 1)
 #define SRL_FX_UNLIKELY(x) __builtin_expect(!!(x), 0)
+#define SRL_FX_NOINLINE __attribute__((noinline))
 #else
 #define SRL_FX_ALWAYS_INLINE inline
 #define SRL_FX_LIKELY(x) (x)
 #define SRL_FX_UNLIKELY(x) (x)
+#define SRL_FX_NOINLINE
 #endif
 
 // SRL_FX_NO_LONG_MULTIPLY: the target has no 32 x 32 -> 64-bit multiply instruction
@@ -285,5 +287,13 @@ SRL_FX_ALWAYS_INLINE constexpr std::int32_t mul_shr_words(std::int32_t a, std::i
     }
 }
 
+/// mul_shr_words out of line: srl::fixed's 32-bit operator* on targets without a long multiply.
+/// Inline, its ~40 instructions at every product of an unrolled learner made the Cortex-M0 6x6
+/// q16_16 example 31.4 KB of flash (the budget is 32 KiB); as a call it is 24.6 KB, for ~8% more
+/// instructions per trial.
+template <class Overflow, class Rounding, int F>
+SRL_FX_NOINLINE constexpr std::int32_t mul_shr_words_call(std::int32_t a, std::int32_t b) noexcept {
+    return mul_shr_words<Overflow, Rounding, F>(a, b);
+}
 }  // namespace detail::fx
 }  // namespace srl
