@@ -14,6 +14,8 @@
 //   then, and at the end of every successful learn(), it draws S standard normals
 //   z_s from streams.noise, in index order, and sets eps_s = sigma_s * z_s, where
 //     synapse: S = H*J, s = j*H + k;  unit: S = J, s = j;  network: S = 1, s = 0.
+// Fixed point also rounds learn()'s updates stochastically, with offsets from a generator
+// of its own (scalar_traits<T>::dither, seeded from the seed): the noise stream is the same.
 #pragma once
 
 #include <array>
@@ -61,6 +63,7 @@ public:
         : params_(params), status_(params.validate()) {
         AgentStreams streams = agent_streams(seed);
         noise_rng_ = streams.noise;
+        dither_ = tr::dither::from_seed(seed);
         if (status_ != Status::ok) return;  // every array stays zero; act/learn refuse
         for (T& value : v_[0]) value = draw_initial(streams.init, params_.weight_min, params_.weight_max);
         for (T& value : w_[0]) value = draw_initial(streams.init, params_.weight_min, params_.weight_max);
@@ -122,7 +125,7 @@ public:
                 const std::size_t s = j * Hidden + k;
                 const T dw = delta_y[k] * eps_[sigma_index(j, k)];
                 back[k] += dw * w[s];
-                w_next[s] = w[s] + eta_w * dw;
+                w_next[s] = tr::add_mul(w[s], eta_w, dw, dither_);
                 mark(marks, w_next[s]);
             }
         }
@@ -130,7 +133,7 @@ public:
         for (std::size_t k = 0; k < Hidden; ++k) back[k] = back[k] * y_[k] * (tr::one() - y_[k]);
         for (std::size_t k = 0; k < Hidden; ++k) {
             SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
-                v_next[k * fan_in + i] = v[k * fan_in + i] + eta_v * (back[k] * x_[i]);
+                v_next[k * fan_in + i] = tr::add_mul(v[k * fan_in + i], eta_v, back[k] * x_[i], dither_);
                 mark(marks, v_next[k * fan_in + i]);
             }
         }
@@ -138,7 +141,7 @@ public:
         // sigma > 0. That gate (footnote 6) needs no branch: where a sigma is 0 its eps is 0
         // too (eps = sigma z, and load_state refuses anything else), so both updates below
         // add exactly 0 there and the sigma stays 0; only eq. 4's divisor must avoid 0.
-        const T eta_delta = params_.eta_sigma * delta;
+        const T eta_delta = tr::mul(params_.eta_sigma, delta, dither_);
         T y_mean = tr::zero();
         if constexpr (R == Rule::srl && N != Noise::synapse) {
             Sum y_sum{};
@@ -157,11 +160,11 @@ public:
                 T updated;
                 if constexpr (R == Rule::srl) {
                     // eq. 5: sigma += eta_s delta y*_k (|eps| - c_s sigma), y* = y_k (synapse) or mean_k y_k
-                    updated = sigma_s + eta_delta_y[col] * (tr::abs(eps) - c_sigma * sigma_s);
+                    updated = tr::add_mul(sigma_s, eta_delta_y[col], tr::abs(eps) - c_sigma * sigma_s, dither_);
                 } else {
                     // eq. 4: sigma += eta_s delta (eps^2 - sigma^2) / sigma (divided by 1 where sigma is 0)
                     const T divisor = sigma_s > tr::zero() ? sigma_s : tr::one();
-                    updated = sigma_s + tr::div(eta_delta * (eps * eps - sigma_s * sigma_s), divisor);
+                    updated = tr::reinforce_sigma(sigma_s, eps, eta_delta, divisor, dither_);
                 }
                 sigma_next[s] = updated < tr::zero() ? tr::zero() : updated;  // sigma >= 0, no upper clamp
                 mark(marks, sigma_next[s]);
@@ -176,7 +179,7 @@ public:
         }
         draw_noise();  // the next trial's noise, from the new sigma
         // footnote 5: r_hat = d r + (1 - d) r_hat
-        r_hat_ = params_.discount * reward + (tr::one() - params_.discount) * r_hat_;
+        r_hat_ = tr::mix(params_.discount, reward, r_hat_, dither_);
         pending_ = false;
         ++trials_;
         return status_ = Status::ok;
@@ -218,7 +221,7 @@ public:
     // ------------------------------------------------------------ checkpoints
     /// Everything that evolves, as plain arrays in the documented layout:
     /// v[k*I + i], w[j*H + k], sigma[s], eps[s] (this trial's noise), the expected
-    /// reward and the noise generator. Save it to flash; load it to resume, or to
+    /// reward, the noise generator and (fixed point) the rounding dither. Save it to flash; load it to resume, or to
     /// start two implementations from the same point.
     struct State {
         std::array<T, Hidden * (In + 1)> v{};
@@ -227,6 +230,7 @@ public:
         std::array<T, sigma_count> eps{};
         T r_hat{};
         std::array<std::uint32_t, 4> rng{};
+        std::uint32_t dither = 0;  ///< fixed point: the stochastic-rounding generator (floating types: 0)
     };
 
     State state() const noexcept {
@@ -237,6 +241,7 @@ public:
         st.eps = eps_;
         st.r_hat = r_hat_;
         for (unsigned i = 0; i < 4; ++i) st.rng[i] = noise_rng_.state(i);
+        st.dither = dither_.state();
         return st;
     }
 
@@ -260,6 +265,7 @@ public:
         eps_ = st.eps;
         r_hat_ = st.r_hat;
         noise_rng_ = Xoshiro128ss::from_state(st.rng[0], st.rng[1], st.rng[2], st.rng[3]);
+        dither_ = tr::dither::from_state(st.dither);
         pending_ = false;
         return status_ = Status::ok;
     }
@@ -318,7 +324,7 @@ private:
         // eq. 1: net_j = (sum_k y_k (w_kj + eps_*)) / H, o_j = logistic(lambda net_j)
         for (std::size_t j = 0; j < Out; ++j) {
             Sum sum{};
-            SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) sum += tr::widen(y_[k] * (w[j * Hidden + k] + eps_[sigma_index(j, k)]));
+            SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) sum += tr::widen_synapse(y_[k], w[j * Hidden + k], eps_[sigma_index(j, k)]);
             o_[j] = tr::logistic(params_.lambda * tr::narrow_div_count(sum, Hidden));
         }
         pending_ = true;
@@ -353,6 +359,7 @@ private:
     T r_hat_ = tr::zero();
     std::uint64_t trials_ = 0;
     bool pending_ = false;
+    typename tr::dither dither_{};        // the offsets of stochastic rounding (fixed point; empty for floating)
 };
 
 // The six learners of the paper.

@@ -16,6 +16,7 @@
 #include "detail/fixed_int.hpp"
 #include "fixed.hpp"
 #include "fixed_math.hpp"
+#include "fixed_rounding.hpp"
 #include "fixed_ziggurat.hpp"
 #include "random.hpp"
 #include "scalar.hpp"
@@ -134,6 +135,33 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
             return T::from_raw(detail::fx::saturate_to<Rep>(srl::div_count(sum, n).raw()));
         }
     }
+    /// y (w + eps), a term of the output sums, in the accumulator: for 16-bit formats w + eps
+    /// is formed in 32 bits, so it does not saturate at T's range before the product
+    /// (y is a logistic output in [0, 1], so |y (w + eps)| < 2^(16 + F) fits).
+    static constexpr accumulator widen_synapse(T y, T w, T eps) noexcept {
+        if constexpr (std::is_same_v<accumulator, T>) {
+            return y * (w + eps);
+        } else {
+            const auto s = static_cast<std::int32_t>(static_cast<std::int32_t>(w.raw()) + eps.raw());  // |s| <= 2^16
+            const auto p = static_cast<std::int32_t>(static_cast<std::int32_t>(y.raw()) * s);
+            return accumulator::from_raw(detail::fx::shr_round<R>(p, F));
+        }
+    }
+
+    // ------------------------------------------------ the updates: stochastic rounding
+    // (fixed_rounding.hpp; docs/FIXED_POINT.md, "Learning parity"). One dither draw per call.
+    static constexpr bool rounds_stochastically = true;
+    using dither = DitherLcg;
+    static constexpr T mul(T a, T b, dither& g) noexcept { return mul_stochastic(a, b, g.next()); }
+    static constexpr T add_mul(T x, T a, T b, dither& g) noexcept { return add_mul_stochastic(x, a, b, g.next()); }
+    /// eq. 4 as sigma + eta_delta (eps (eps / divisor) - sigma): for divisor = sigma the same value
+    /// as eta_delta (eps^2 - sigma^2) / sigma, but without the squares of small values (which keep
+    /// no bits for a sigma of a few ulp) and the division that amplifies their rounding; where
+    /// sigma = 0 (so eps = 0, divisor 1) it adds exactly 0.
+    static constexpr T reinforce_sigma(T sigma, T eps, T eta_delta, T divisor, dither& g) noexcept {
+        return add_mul_stochastic(sigma, eta_delta, eps * (eps / divisor) - sigma, g.next());
+    }
+    static constexpr T mix(T d, T a, T b, dither& g) noexcept { return mix_stochastic(d, a, b, g.next()); }
 };
 
 }  // namespace srl

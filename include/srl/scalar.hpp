@@ -20,6 +20,16 @@
 //                                     `accumulator`, then divided by the dimension and narrowed
 //                                     (floating types: T itself; narrow 16-bit fixed: 32 bits)
 //   T standard_normal(Xoshiro128ss&)  N(0, 1)
+//   accumulator widen_synapse(y, w, eps)  y (w + eps) as a term of the output sums
+// The updates of learn() (fixed point rounds them stochastically, fixed_rounding.hpp):
+//   rounds_stochastically, dither      the offsets' generator: from_seed(u64), from_state(u32),
+//                                      state(), an empty struct for floating types
+//   T mul(a, b, dither&)               a b
+//   T add_mul(x, a, b, dither&)        x + a b (the w, v and eq. 5 sigma updates)
+//   T reinforce_sigma(sigma, eps, eta_delta, divisor, d&)
+//                                      sigma + eta_delta (eps^2 - sigma^2) / divisor (eq. 4; divisor is
+//                                      sigma, or 1 where sigma = 0 and so eps = 0)
+//   T mix(d, a, b, dither&)            d a + (1 - d) b (footnote 5's r_hat)
 #pragma once
 
 #include <cstddef>
@@ -120,6 +130,21 @@ template <class F> struct floating_traits {
     using accumulator = F;
     static constexpr F widen(F x) noexcept { return x; }
     static constexpr F narrow_div_count(F sum, std::size_t n) noexcept { return sum / static_cast<F>(n); }
+    // The update hooks (see the list above): plain IEEE arithmetic, exactly the expressions
+    // the Agent used before the hooks existed, so float and double results are unchanged.
+    static constexpr bool rounds_stochastically = false;
+    struct dither {
+        static constexpr dither from_seed(std::uint64_t) noexcept { return {}; }
+        static constexpr dither from_state(std::uint32_t) noexcept { return {}; }
+        static constexpr std::uint32_t state() noexcept { return 0U; }
+    };
+    static constexpr F mul(F a, F b, dither&) noexcept { return a * b; }
+    static constexpr F add_mul(F x, F a, F b, dither&) noexcept { return x + a * b; }
+    static constexpr F reinforce_sigma(F sigma, F eps, F eta_delta, F divisor, dither&) noexcept {
+        return sigma + div(eta_delta * (eps * eps - sigma * sigma), divisor);
+    }
+    static constexpr F mix(F d, F a, F b, dither&) noexcept { return d * a + (F(1) - d) * b; }
+    static constexpr F widen_synapse(F y, F w, F eps) noexcept { return y * (w + eps); }
 };
 
 }  // namespace detail
