@@ -34,6 +34,7 @@ srl_add_catch_test(test_loader test_loader.cpp LIBS srl_host_data)
 srl_add_catch_test(test_fixed test_fixed.cpp LABELS fixed)
 srl_add_catch_test(test_fixed_math test_fixed_math.cpp LABELS fixed)
 srl_add_catch_test(test_fixed_agent test_fixed_agent.cpp LABELS fixed)
+srl_add_catch_test(test_fixed_rounding test_fixed_rounding.cpp LABELS fixed)
 # arm-none-eabi: Agent<q16_16>/<q4_12> on a Cortex-M0 use no floating point (nm), with a
 # negative control; the float core compiles for a Cortex-M4 (issue #2).
 add_test(NAME cross:arm_fixed_no_float_and_m4_core

@@ -145,6 +145,46 @@ template <class T> std::vector<Row> format_rows(const AccuracyOptions& o) {
         });
         rows.push_back(r);
     }
+    {  // stochastic rounding of the updates (srl/fixed_rounding.hpp): floor or ceil of a b
+        Row r{"mul_stochastic(a, b)", "result in range", "< 1 ulp", ulp};
+        DitherLcg d = DitherLcg::from_seed(o.seed);
+        each_pair([&](std::int64_t a, std::int64_t b) {
+            const T x = from_raw64<T>(a), y = from_raw64<T>(b);
+            const double ref = static_cast<double>(x) * static_cast<double>(y);
+            if (ref > max_value || ref < min_value) return;
+            r.add_lazy(static_cast<double>(mul_stochastic(x, y, d.next())), ref,
+                       [&] { return "a=" + num(static_cast<double>(x)) + " b=" + num(static_cast<double>(y)); });
+        });
+        rows.push_back(r);
+    }
+    {  // its bias: the mean over 4096 dither words against the exact product, for sampled pairs
+        Row r{"mean of mul_stochastic", "4096 draws per pair", "5 sd / 64 = 0.04 ulp", ulp};
+        DitherLcg d = DitherLcg::from_seed(o.seed + 1);
+        for (std::uint64_t n = 0; n < std::min<std::uint64_t>(o.samples, 2000U); ++n) {
+            const T x = from_raw64<T>(random_raw<T>(g, -(std::int64_t{1} << 11), std::int64_t{1} << 11));
+            const T y = from_raw64<T>(random_raw<T>(g, -(std::int64_t{1} << 11), std::int64_t{1} << 11));
+            double sum = 0;
+            for (int k = 0; k < 4096; ++k) sum += static_cast<double>(mul_stochastic(x, y, d.next()));
+            const double ref = static_cast<double>(x) * static_cast<double>(y);
+            r.add_lazy(sum / 4096.0, ref, [&] { return "a=" + num(static_cast<double>(x)) + " b=" + num(static_cast<double>(y)); });
+        }
+        rows.push_back(r);
+    }
+    {  // r_hat's update, d r + (1 - d) r_hat, one stochastic rounding
+        Row r{"mix(d, a, b)", "d, a, b in [0, 1]", "< 1 ulp", ulp};
+        DitherLcg d = DitherLcg::from_seed(o.seed + 2);
+        const auto one = static_cast<std::int64_t>(T(1).raw());
+        for (std::uint64_t n = 0; n < o.samples; ++n) {
+            const T w = from_raw64<T>(random_raw<T>(g, 0, one)), a = from_raw64<T>(random_raw<T>(g, 0, one)),
+                    b = from_raw64<T>(random_raw<T>(g, 0, one));
+            const double ref = static_cast<double>(w) * static_cast<double>(a) +
+                               (1.0 - static_cast<double>(w)) * static_cast<double>(b);
+            r.add_lazy(static_cast<double>(mix_stochastic(w, a, b, d.next())), ref, [&] {
+                return "d=" + num(static_cast<double>(w)) + " a=" + num(static_cast<double>(a)) + " b=" + num(static_cast<double>(b));
+            });
+        }
+        rows.push_back(r);
+    }
     {  // division
         Row r{"a / b", "b != 0, result in range", "0.5 ulp", ulp};
         each_pair([&](std::int64_t a, std::int64_t b) {

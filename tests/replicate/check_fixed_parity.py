@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Reduced learning parity of the fixed-point learners with double (issue #5, point 4):
 5 runs x 4,000 trials of the whole grid per scalar, compared window by window with
-host/scripts/compare_runs.py. Bounds (looser than the 1-point target of the full
-50 x 20,000 benchmark, see docs/REPLICATION.md): q16_16 1.5 points, q4_12 8 points.
+host/scripts/compare_runs.py. Bounds: q16_16 0.3 points, q4_12 2.5 points (measured with
+stochastic rounding: 0.01 and 1.20; before it: 0.44 and 5.02). The full 50 x 20,000
+benchmark and its figures are in docs/FIXED_POINT.md, "Learning parity".
 Usage: check_fixed_parity.py SRL_EXECUTABLE COMPARE_SCRIPT WORK_DIR
 """
 import os
@@ -20,7 +21,7 @@ for scalar in ("double", "q16_16", "q4_12"):
     if p.returncode != 0:
         print(p.stdout, p.stderr)
         failed += 1
-for scalar, bound in (("q16_16", 1.5), ("q4_12", 8.0)):
+for scalar, bound in (("q16_16", 0.3), ("q4_12", 2.5)):
     p = subprocess.run([sys.executable, compare, os.path.join(work, "double"), os.path.join(work, scalar),
                         "--bound", str(bound)], capture_output=True, text=True)
     print(f"{scalar}: {p.stdout.strip().splitlines()[-1] if p.stdout.strip() else p.stderr}")
