@@ -203,7 +203,9 @@ public:
             const Eigen::VectorXd& o = learner_.act(data_.states[pos_]);
             const double r = ref::Learner::reward(data_.targets[pos_], o);
             learner_.learn(r);
-            for (Eigen::Index s = 0; s < z_.size(); ++s) z_(s) = ziggurat::standard_normal<double>(rng_);
+            Xoshiro128ss g = rng_;  // a local copy, as Agent::draw_noise draws (state in registers)
+            for (Eigen::Index s = 0; s < z_.size(); ++s) z_(s) = ziggurat::standard_normal<double>(g);
+            rng_ = g;
             learner_.feed_standard_normals(z_);
             ++pos_;
         }

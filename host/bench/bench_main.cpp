@@ -239,7 +239,9 @@ template <class T> Primitives measure_primitives(const Options& opt) {
     p.gauss = measure(
         [&](std::uint64_t k) {
             for (std::uint64_t n = 0; n < k; ++n) {
-                for (std::size_t i = 0; i < out.size(); ++i) out[i] = tr::standard_normal(g);
+                Xoshiro128ss local = g;  // as Agent::draw_noise: the state in registers
+                for (std::size_t i = 0; i < out.size(); ++i) out[i] = tr::standard_normal(local);
+                g = local;
                 keep(out[0]);
             }
         },
@@ -254,6 +256,25 @@ template <class V, class Draw> Timing per_draw(Draw&& draw, const Options& opt) 
         [&](std::uint64_t k) {
             for (std::uint64_t n = 0; n < k; ++n) {
                 for (std::size_t i = 0; i < out.size(); ++i) out[i] = draw();
+                keep(out[0]);
+            }
+        },
+        buffer, opt);
+}
+
+/// The same for srl's generators, used as Agent::draw_noise uses them: a local copy of the
+/// generator fills the buffer (so its state can stay in registers) and is written back after.
+/// Drawing through a reference to a generator in memory instead adds a store-to-load
+/// forwarding stall per draw on this machine (the compiler packs the four state words into
+/// one 128-bit store, and the next draw reloads them one by one).
+template <class V, class Gen, class Draw> Timing per_draw_local(Gen& gen, Draw&& draw, const Options& opt) {
+    std::vector<V> out(buffer);
+    return measure(
+        [&](std::uint64_t k) {
+            for (std::uint64_t n = 0; n < k; ++n) {
+                Gen g = gen;
+                for (std::size_t i = 0; i < out.size(); ++i) out[i] = draw(g);
+                gen = g;
                 keep(out[0]);
             }
         },
@@ -420,28 +441,28 @@ void print_samplers(const Options& opt) {
     };
     {
         Xoshiro128ss g(std::uint64_t{7});
-        row("srl::Xoshiro128ss::next() (32 random bits)", per_draw<std::uint32_t>([&] { return g.next(); }, opt));
+        row("srl::Xoshiro128ss::next() (32 random bits)", per_draw_local<std::uint32_t>(g, [](Xoshiro128ss& r) { return r.next(); }, opt));
     }
     {
         Xoshiro128ss g(std::uint64_t{7});
         row("srl::ziggurat::standard_normal<double>",
-            per_draw<double>([&] { return ziggurat::standard_normal<double>(g); }, opt));
+            per_draw_local<double>(g, [](Xoshiro128ss& r) { return ziggurat::standard_normal<double>(r); }, opt));
     }
     {
         Xoshiro128ss g(std::uint64_t{7});
         row("srl::ziggurat::standard_normal<float>",
-            per_draw<float>([&] { return ziggurat::standard_normal<float>(g); }, opt));
+            per_draw_local<float>(g, [](Xoshiro128ss& r) { return ziggurat::standard_normal<float>(r); }, opt));
     }
 #ifdef SRL_BENCH_HAS_FIXED
     {
         Xoshiro128ss g(std::uint64_t{7});
         row("srl::ziggurat::standard_normal_fixed<q16_16>",
-            per_draw<q16_16>([&] { return ziggurat::standard_normal_fixed<q16_16>(g); }, opt));
+            per_draw_local<q16_16>(g, [](Xoshiro128ss& r) { return ziggurat::standard_normal_fixed<q16_16>(r); }, opt));
     }
     {
         Xoshiro128ss g(std::uint64_t{7});
         row("srl::ziggurat::standard_normal_fixed<q4_12>",
-            per_draw<q4_12>([&] { return ziggurat::standard_normal_fixed<q4_12>(g); }, opt));
+            per_draw_local<q4_12>(g, [](Xoshiro128ss& r) { return ziggurat::standard_normal_fixed<q4_12>(r); }, opt));
     }
 #endif
     {
