@@ -10,6 +10,17 @@ target_link_libraries(srl_cli PRIVATE srl::srl srl_host_data srl_host_experiment
 # The report script is found in the source tree when run from a build, else in <prefix>/share/srl.
 execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse HEAD
   OUTPUT_VARIABLE SRL_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+# The revision goes into every manifest.json: re-configure when HEAD moves (a commit, a
+# checkout), so a build never reports the revision it was configured at instead of its own.
+execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --absolute-git-dir
+  OUTPUT_VARIABLE _srl_git_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" symbolic-ref -q HEAD
+  OUTPUT_VARIABLE _srl_git_ref OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+foreach(_srl_git_file "${_srl_git_dir}/HEAD" "${_srl_git_dir}/${_srl_git_ref}" "${_srl_git_dir}/packed-refs")
+  if(_srl_git_dir AND EXISTS "${_srl_git_file}" AND NOT IS_DIRECTORY "${_srl_git_file}")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_srl_git_file}")
+  endif()
+endforeach()
 target_compile_definitions(srl_cli PRIVATE SRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SRL_GIT_REVISION="${SRL_GIT_REVISION}")
 install(FILES ${PROJECT_SOURCE_DIR}/host/scripts/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/srl OPTIONAL)
