@@ -130,10 +130,10 @@ public:
             }
         }
         // dv_ik = back_k y_k (1 - y_k) x_i (no lambda, no 1/H: as the authors' code);  v_ik += eta_v dv_ik
-        for (std::size_t k = 0; k < Hidden; ++k) back[k] = back[k] * y_[k] * (tr::one() - y_[k]);
+        for (std::size_t k = 0; k < Hidden; ++k) back[k] = tr::mul_unit(tr::one() - y_[k], tr::mul_unit(y_[k], back[k]));
         for (std::size_t k = 0; k < Hidden; ++k) {
             SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
-                v_next[k * fan_in + i] = tr::add_mul(v[k * fan_in + i], eta_v, back[k] * x_[i], dither_);
+                v_next[k * fan_in + i] = tr::add_mul(v[k * fan_in + i], eta_v, tr::mul_unit(x_[i], back[k]), dither_);
                 mark(marks, v_next[k * fan_in + i]);
             }
         }
@@ -318,7 +318,7 @@ private:
         // hidden layer: net_k = (sum_i v_ik x_i) / I, y_k = logistic(lambda net_k)
         for (std::size_t k = 0; k < Hidden; ++k) {
             Sum sum{};
-            SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) sum += tr::widen(v[k * fan_in + i] * x_[i]);
+            SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) sum += tr::widen(tr::mul_unit(x_[i], v[k * fan_in + i]));
             y_[k] = tr::logistic(params_.lambda * tr::narrow_div_count(sum, fan_in));
         }
         // eq. 1: net_j = (sum_k y_k (w_kj + eps_*)) / H, o_j = logistic(lambda net_j)

@@ -109,11 +109,10 @@ public:
             // (a call: inline at every product it costs too much flash; see mul_shr_words_call)
             return from_raw(detail::fx::mul_shr_words_call<Overflow, Rounding, FracBits>(a.raw_, b.raw_));
         } else if constexpr (sizeof(Rep) <= 2 && FracBits > 0 && std::is_same_v<Rounding, nearest>) {
-            // |a b| <= 2^(2 digits) <= 2^30 in 32 bits, so a b + 2^(F-1) does not overflow:
-            // floor((a b + 2^(F-1)) / 2^F) is floor(a b / 2^F) + bit F-1, in two instructions.
+            // |a b| <= 2^(2 digits) <= 2^30 in 32 bits: floor((a b + 2^(F-1)) / 2^F), i.e.
+            // floor(a b / 2^F) + bit F-1, as shr_round computes it (shift, add 1, shift).
             const wide p = static_cast<wide>(static_cast<wide>(a.raw_) * static_cast<wide>(b.raw_));
-            return from_raw(detail::fx::narrow<Overflow, Rep>(
-                detail::fx::shr_floor(static_cast<wide>(p + (wide{1} << (FracBits - 1))), FracBits)));
+            return from_raw(detail::fx::narrow<Overflow, Rep>(detail::fx::shr_round<nearest>(p, FracBits)));
         } else {
             // |a b| <= 2^(2 digits) fits the wide type; round, then narrow.
             const wide p = static_cast<wide>(static_cast<wide>(a.raw_) * static_cast<wide>(b.raw_));

@@ -114,7 +114,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
         return T::from_raw(static_cast<Rep>(bits >> (32 - F)));
     }
     /// N(0, 1) by the integer ziggurat (fixed_ziggurat.hpp).
-    static T standard_normal(Xoshiro128ss& g) noexcept { return ziggurat::standard_normal_fixed<T>(g); }
+    SRL_FX_ALWAYS_INLINE static T standard_normal(Xoshiro128ss& g) noexcept { return ziggurat::standard_normal_fixed<T>(g); }
 
     /// The forward pass's sums before the division by I or H: in the same Q format with a
     /// 32-bit raw value (q4_12: q20_12), so that sums of up to ~40 (3x3, H = 20) do not clamp
@@ -135,10 +135,22 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
             return T::from_raw(detail::fx::saturate_to<Rep>(srl::div_count(sum, n).raw()));
         }
     }
+    /// u b for u in [0, 1] (an input x_i, a logistic output y_k, 1 - y_k): |u b| <= |b| and u b
+    /// has b's sign, so the rounded product always fits and needs no saturation test. The same
+    /// value as u * b (for 16-bit formats rounding to nearest: the product in 32 bits, rounded,
+    /// stored; other formats use operator*).
+    SRL_FX_ALWAYS_INLINE static constexpr T mul_unit(T u, T b) noexcept {
+        if constexpr (sizeof(Rep) <= 2 && F > 0 && std::is_same_v<R, nearest>) {
+            const auto p = static_cast<std::int32_t>(static_cast<std::int32_t>(u.raw()) * static_cast<std::int32_t>(b.raw()));
+            return T::from_raw(static_cast<Rep>(detail::fx::shr_round<nearest>(p, F)));
+        } else {
+            return u * b;
+        }
+    }
     /// y (w + eps), a term of the output sums, in the accumulator: for 16-bit formats w + eps
     /// is formed in 32 bits, so it does not saturate at T's range before the product
     /// (y is a logistic output in [0, 1], so |y (w + eps)| < 2^(16 + F) fits).
-    static constexpr accumulator widen_synapse(T y, T w, T eps) noexcept {
+    SRL_FX_ALWAYS_INLINE static constexpr accumulator widen_synapse(T y, T w, T eps) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
             return y * (w + eps);
         } else {
@@ -152,16 +164,16 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     // (fixed_rounding.hpp; docs/FIXED_POINT.md, "Learning parity"). One dither draw per call.
     static constexpr bool rounds_stochastically = true;
     using dither = DitherLcg;
-    static constexpr T mul(T a, T b, dither& g) noexcept { return mul_stochastic(a, b, g.next()); }
-    static constexpr T add_mul(T x, T a, T b, dither& g) noexcept { return add_mul_stochastic(x, a, b, g.next()); }
+    SRL_FX_ALWAYS_INLINE static constexpr T mul(T a, T b, dither& g) noexcept { return mul_stochastic(a, b, g.next()); }
+    SRL_FX_ALWAYS_INLINE static constexpr T add_mul(T x, T a, T b, dither& g) noexcept { return add_mul_stochastic(x, a, b, g.next()); }
     /// eq. 4 as sigma + eta_delta (eps (eps / divisor) - sigma): for divisor = sigma the same value
     /// as eta_delta (eps^2 - sigma^2) / sigma, but without the squares of small values (which keep
     /// no bits for a sigma of a few ulp) and the division that amplifies their rounding; where
     /// sigma = 0 (so eps = 0, divisor 1) it adds exactly 0.
-    static constexpr T reinforce_sigma(T sigma, T eps, T eta_delta, T divisor, dither& g) noexcept {
+    SRL_FX_ALWAYS_INLINE static constexpr T reinforce_sigma(T sigma, T eps, T eta_delta, T divisor, dither& g) noexcept {
         return add_mul_stochastic(sigma, eta_delta, eps * (eps / divisor) - sigma, g.next());
     }
-    static constexpr T mix(T d, T a, T b, dither& g) noexcept { return mix_stochastic(d, a, b, g.next()); }
+    SRL_FX_ALWAYS_INLINE static constexpr T mix(T d, T a, T b, dither& g) noexcept { return mix_stochastic(d, a, b, g.next()); }
 };
 
 }  // namespace srl

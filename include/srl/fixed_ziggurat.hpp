@@ -86,6 +86,20 @@ template <int = 0> SRL_NOINLINE NormalQ28 standard_normal_q28_from_word(Xoshiro1
     return standard_normal_q28_slow<>(g, i, layer_abscissa_q28(u >> 9, int_tables.x[i]), (u & 0x100U) != 0U);
 }
 
+/// What the slow path hands back to standard_normal_fixed: the deviate and the
+/// generator's new state.
+struct NormalQ28Draw {
+    NormalQ28 n;
+    Xoshiro128ss g;
+};
+/// The same slow path with the generator by value in and out, so that the caller's copy
+/// never needs an address (it stays in registers on the fast path, as in the floating-point
+/// sampler).
+template <int = 0> SRL_NOINLINE NormalQ28Draw standard_normal_q28_from_word_by_value(Xoshiro128ss g, std::uint32_t u) noexcept {
+    const NormalQ28 n = standard_normal_q28_from_word<>(g, u);
+    return {n, g};
+}
+
 /// The largest fast-path deviate in Q.28 (m < k[i] in layer i: below r).
 constexpr std::uint32_t fast_path_max_q28() noexcept {
     std::uint32_t best = 0;
@@ -205,9 +219,10 @@ template <class Fx> SRL_FX_ALWAYS_INLINE Fx standard_normal_fixed(Xoshiro128ss& 
         }
     } else {
         // only the word crosses the branch (the fast path keeps nothing else live for it)
-        const NormalQ28 n = detail::standard_normal_q28_from_word<>(g, u);
-        negative = n.negative;
-        mag = detail::round_q28_to<F>(n.magnitude, max);
+        const detail::NormalQ28Draw d = detail::standard_normal_q28_from_word_by_value<>(g, u);
+        g = d.g;
+        negative = d.n.negative;
+        mag = detail::round_q28_to<F>(d.n.magnitude, max);
     }
     const Rep raw = static_cast<Rep>(mag);
     return Fx::from_raw(negative ? static_cast<Rep>(-raw) : raw);

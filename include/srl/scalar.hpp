@@ -9,6 +9,7 @@
 //   T from_ratio(int32 num, int32 den) num / den (den > 0)
 //   T div_count(T x, size_t n)        x / n for a dimension n >= 1
 //   T div(T a, T b)                   a / b, called only with b > 0
+//   T mul_unit(T u, T b)             u b for u in [0, 1] (cannot overflow)
 //   T abs(T), T logistic(T z) = 1 / (1 + e^-z), bool is_finite(T)
 //   bool all_finite(const T*, size_t)  (used only when has_non_finite)
 //   finite_mark, add_finite_mark(finite_mark&, T), marks_finite(finite_mark)
@@ -61,6 +62,8 @@ template <class F> struct floating_traits {
     }
     static constexpr F div_count(F x, std::size_t n) noexcept { return x / static_cast<F>(n); }
     static constexpr F div(F a, F b) noexcept { return a / b; }
+    /// u b for u in [0, 1]; fixed point uses the bound to skip its saturation test.
+    static constexpr F mul_unit(F u, F b) noexcept { return u * b; }
     /// |x|: one instruction (vabs, andpd) where the compiler has the builtin; math::abs
     /// (a compare and a negation) elsewhere. They differ only on -0, which both map to a zero.
     static constexpr F abs(F x) noexcept {

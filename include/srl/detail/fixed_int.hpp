@@ -89,12 +89,17 @@ template <class I> SRL_FX_ALWAYS_INLINE constexpr bool bit(I x, int s) noexcept 
 /// which cannot overflow.
 template <class Rounding, class I> SRL_FX_ALWAYS_INLINE constexpr I shr_round(I x, int s) noexcept {
     if (s == 0) return x;
-    const I q = shr_floor(x, s);
     if constexpr (std::is_same_v<Rounding, nearest>) {
-        using U = std::make_unsigned_t<I>;
-        return static_cast<I>(q + static_cast<I>((static_cast<U>(x) >> (s - 1)) & U{1}));  // + bit s-1, no branch
+        if (s == 1) {
+            using U = std::make_unsigned_t<I>;
+            return static_cast<I>(shr_floor(x, 1) + static_cast<I>(static_cast<U>(x) & U{1}));  // + bit 0
+        }
+        // floor(x / 2^s) + bit s-1 = floor((h + 1) / 2) with h = floor(x / 2^(s-1)), whose low bit
+        // is bit s-1: three instructions (shift, add 1, shift), no constant to build; h + 1 cannot
+        // overflow for s >= 2.
+        return shr_floor(static_cast<I>(shr_floor(x, s - 1) + 1), 1);
     } else {
-        return q;
+        return shr_floor(x, s);
     }
 }
 
@@ -102,7 +107,8 @@ template <class Rounding, class I> SRL_FX_ALWAYS_INLINE constexpr I shr_round(I 
 template <class U> SRL_FX_ALWAYS_INLINE constexpr U ushr_round(U x, int s) noexcept {
     static_assert(std::is_unsigned_v<U>, "ushr_round: an unsigned integer");
     if (s == 0) return x;
-    return static_cast<U>((x >> s) + ((x >> (s - 1)) & U{1}));
+    if (s == 1) return static_cast<U>((x >> 1) + (x & U{1}));
+    return static_cast<U>(static_cast<U>((x >> (s - 1)) + 1U) >> 1);  // as shr_round: (h + 1) / 2
 }
 
 /// n / d rounded by the policy, for d > 0 and any n (no overflow: |q| <= |n|).
