@@ -19,22 +19,8 @@
 #include <cstring>
 #include <limits>
 
+#include "detail/config.hpp"
 #include "detail/exp2_table.hpp"
-
-#if defined(__GNUC__) || defined(__clang__)
-#define SRL_LIKELY(x) __builtin_expect(!!(x), 1)
-#define SRL_NOINLINE __attribute__((noinline))
-#else
-#define SRL_LIKELY(x) (x)
-#define SRL_NOINLINE
-#endif
-#ifndef SRL_ALWAYS_INLINE  // also in random.hpp
-#if defined(__GNUC__) || defined(__clang__)
-#define SRL_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define SRL_ALWAYS_INLINE
-#endif
-#endif
 
 namespace srl::math {
 namespace detail {

@@ -5,15 +5,7 @@
 
 #include <cstdint>
 
-// Forces inlining where a call would cost more than the body, and would put the
-// generator's state in memory (GCC at -Os does not inline next() on its own).
-#ifndef SRL_ALWAYS_INLINE
-#if defined(__GNUC__) || defined(__clang__)
-#define SRL_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define SRL_ALWAYS_INLINE
-#endif
-#endif
+#include "detail/config.hpp"
 
 namespace srl {
 
