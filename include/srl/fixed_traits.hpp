@@ -162,7 +162,6 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
 
     // ------------------------------------------------ the updates: stochastic rounding
     // (fixed_rounding.hpp; docs/FIXED_POINT.md, "Learning parity"). One dither draw per call.
-    static constexpr bool rounds_stochastically = true;
     using dither = DitherLcg;
     SRL_FX_ALWAYS_INLINE static constexpr T mul(T a, T b, dither& g) noexcept { return mul_stochastic(a, b, g.next()); }
     SRL_FX_ALWAYS_INLINE static constexpr T add_mul(T x, T a, T b, dither& g) noexcept { return add_mul_stochastic(x, a, b, g.next()); }

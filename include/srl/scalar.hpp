@@ -23,7 +23,7 @@
 //   T standard_normal(Xoshiro128ss&)  N(0, 1)
 //   accumulator widen_synapse(y, w, eps)  y (w + eps) as a term of the output sums
 // The updates of learn() (fixed point rounds them stochastically, fixed_rounding.hpp):
-//   rounds_stochastically, dither      the offsets' generator: from_seed(u64), from_state(u32),
+//   dither                             the offsets' generator: from_seed(u64), from_state(u32),
 //                                      state(), an empty struct for floating types
 //   T mul(a, b, dither&)               a b
 //   T add_mul(x, a, b, dither&)        x + a b (the w, v and eq. 5 sigma updates)
@@ -135,7 +135,6 @@ template <class F> struct floating_traits {
     static constexpr F narrow_div_count(F sum, std::size_t n) noexcept { return sum / static_cast<F>(n); }
     // The update hooks (see the list above): plain IEEE arithmetic, exactly the expressions
     // the Agent used before the hooks existed, so float and double results are unchanged.
-    static constexpr bool rounds_stochastically = false;
     struct dither {
         static constexpr dither from_seed(std::uint64_t) noexcept { return {}; }
         static constexpr dither from_state(std::uint32_t) noexcept { return {}; }
