@@ -81,18 +81,17 @@ struct TrialCount {
     std::uint64_t rejected = 0;
 };
 
-// `passes` passes over the data rows; the clock is read once per pass.
-__attribute__((noinline)) TrialCount run_trials(Learner& agent, std::uint32_t passes) {
+// `passes` passes of step(row) over the data rows (step says whether the row was accepted);
+// the clock is read once per pass.
+template <class Step> __attribute__((always_inline)) inline TrialCount run_passes(std::uint32_t passes, Step step) {
     TrialCount count;
-    Learner::action_type action{};
     TickSum clock;
     for (std::uint32_t p = 0; p < passes; ++p) {
         for (const Row& row : data) {
-            if (agent.act(row.state, action) != srl::Status::ok ||
-                agent.learn(srl::reward(row.target, action)) != srl::Status::ok) {
-                ++count.rejected;
-            } else {
+            if (step(row)) {
                 ++count.learned;
+            } else {
+                ++count.rejected;
             }
         }
         clock.lap();
@@ -101,23 +100,19 @@ __attribute__((noinline)) TrialCount run_trials(Learner& agent, std::uint32_t pa
     return count;
 }
 
-// The forward pass alone: `passes` passes of act() over the data rows.
-__attribute__((noinline)) TrialCount run_acts(Learner& agent, std::uint32_t passes) {
-    TrialCount count;
+// Whole trials: act(), the reward, learn().
+__attribute__((noinline)) TrialCount run_trials(Learner& agent, std::uint32_t passes) {
     Learner::action_type action{};
-    TickSum clock;
-    for (std::uint32_t p = 0; p < passes; ++p) {
-        for (const Row& row : data) {
-            if (agent.act(row.state, action) != srl::Status::ok) {
-                ++count.rejected;
-            } else {
-                ++count.learned;
-            }
-        }
-        clock.lap();
-    }
-    count.ticks = clock.total();
-    return count;
+    return run_passes(passes, [&](const Row& row) {
+        return agent.act(row.state, action) == srl::Status::ok &&
+               agent.learn(srl::reward(row.target, action)) == srl::Status::ok;
+    });
+}
+
+// The forward pass alone.
+__attribute__((noinline)) TrialCount run_acts(Learner& agent, std::uint32_t passes) {
+    Learner::action_type action{};
+    return run_passes(passes, [&](const Row& row) { return agent.act(row.state, action) == srl::Status::ok; });
 }
 
 template <class T> __attribute__((always_inline)) inline void keep(const T& value) {

@@ -288,7 +288,7 @@ def report(results, o2_results, names, machines, elapsed):
                  f"q16_16 costs {q4['per_trial'] / f4['per_trial']:.2f}x float's instructions. A normal draw is "
                  f"{f4['per_normal']:.1f} instructions in float, {q4['per_normal']:.1f} in q16_16 (the integer "
                  f"ziggurat). q16_16 saves RAM: the Agent is {q4['agent']:,} B against {f4['agent']:,} B (float "
-                 f"stages every update in a second copy of the weights to check it for NaN/inf; fixed point "
+                 f"writes every update into a second bank of the weights and switches to it only when all are finite; fixed point "
                  f"saturates and updates in place), static RAM {q4['ram']:,} B against {f4['ram']:,} B; flash is "
                  f"{q4['flash']:,} B against {f4['flash']:,} B.")
         L.append("")
