@@ -4,13 +4,15 @@
 //    shapes: outputs, weights, sigmas and the next noise within stated bounds;
 //  - many trials: mean reward tracks double's;
 //  - saturation keeps a wildly driven learner valid.
-// Bounds (docs/FIXED_POINT.md, "Step-level parity"): u = one ulp of the format;
-//   |do| <= 3u, |dv|, |dw| <= 4u, |dr_hat| <= 2u;
+// Bounds (docs/FIXED_POINT.md, "Step-level parity"): u = one ulp of the format, u_w one ulp
+// of the output weights' format (scalar_traits<F>::weight: q4_12 keeps w in q5_11, u_w = 2u);
+//   |do| <= 3u, |dv| <= 4u, |dw| <= 4u_w, |dr_hat| <= 2u;
 //   |dsigma| <= 4u * a, |deps'| <= 4u * a * (1 + |z|), with a = 1 for S*RL and, for REINFORCE
 //   (whose (eps^2 - sigma^2) / sigma amplifies the rounding of the squares by 1/sigma),
 //   a = 1 + (1 + |eps| + sigma + |eps^2 - sigma^2|) / sigma + |eps^2 - sigma^2| / sigma^2.
-// The 16-bit format is compared only where no value or intermediate sum of the trial
-// exceeds its range (|x| < 7.5); where one does, it saturates by design (other tests).
+// The 16-bit format is compared only where no value of the trial that it keeps in 16 bits
+// exceeds its range (|x| < 7.5; the weights |w| < 15.5); where one does, it saturates by
+// design (other tests). The forward sums and eq. 4's bracket are formed in 32 bits.
 #include <srl/fixed_traits.hpp>
 #include <srl/srl.hpp>
 
@@ -32,6 +34,7 @@ using srl::Rule;
 template <class T> T cv(double x) { return srl::scalar_traits<T>::from_double(x); }
 template <class T> double dd(T x) { return srl::scalar_traits<T>::to_double(x); }
 template <class F> double ulp() { return std::ldexp(1.0, -F::frac_bits); }
+template <class F> using weight_of = typename srl::scalar_traits<F>::weight;
 
 double uniform(srl::Xoshiro128ss& g) { return static_cast<double>(g.next() >> 8) / 16777216.0; }
 
@@ -67,33 +70,29 @@ void step_parity(std::uint64_t seed, int k, ParityStats& stats) {
     const typename AD::State sd = da.state();
     tr.draw(task);
 
-    // the largest magnitude any value or intermediate of this trial reaches (in double)
+    // the largest magnitude any 16-bit value of this trial reaches (in double): v, sigma, eps,
+    // the net inputs (after the division), dw and the backpropagated sums; and the weights
     AD probe = da;
     probe.act(tr.x);
     double big = 0.0;
+    double big_w = 0.0;
     for (double x : sd.v) big = std::max(big, std::fabs(x));
-    for (double x : sd.w) big = std::max(big, std::fabs(x));
-    for (std::size_t s = 0; s < sd.sigma.size(); ++s) {
-        big = std::max({big, sd.sigma[s] * sd.sigma[s], sd.eps[s] * sd.eps[s]});
-    }
-    double sum_y = 0.0;
+    for (double x : sd.w) big_w = std::max(big_w, std::fabs(x));
+    for (std::size_t s = 0; s < sd.sigma.size(); ++s) big = std::max({big, sd.sigma[s], std::fabs(sd.eps[s])});
     for (std::size_t kk = 0; kk < H; ++kk) {
         double sum = 0.0;
         for (std::size_t i = 0; i <= In; ++i) sum += sd.v[kk * (In + 1) + i] * (i < In ? tr.x[i] : 1.0);
-        big = std::max(big, std::fabs(sum));
-        sum_y += probe.hidden_output(kk);
+        big = std::max(big, std::fabs(sum) / static_cast<double>(In + 1));
+        double back = 0.0;  // |delta| <= 1
+        for (std::size_t j = 0; j < J; ++j) back += std::fabs(sd.eps[AD::sigma_index(j, kk)] * sd.w[j * H + kk]);
+        big = std::max(big, back);
     }
-    big = std::max(big, sum_y);
     for (std::size_t j = 0; j < J; ++j) {
         double sum = 0.0;
-        for (std::size_t kk = 0; kk < H; ++kk) {
-            const double we = sd.w[j * H + kk] + sd.eps[AD::sigma_index(j, kk)];
-            big = std::max(big, std::fabs(we));
-            sum += probe.hidden_output(kk) * we;
-        }
-        big = std::max(big, std::fabs(sum));
+        for (std::size_t kk = 0; kk < H; ++kk) sum += probe.hidden_output(kk) * (sd.w[j * H + kk] + sd.eps[AD::sigma_index(j, kk)]);
+        big = std::max(big, std::fabs(sum) / static_cast<double>(H));
     }
-    if (narrow && big >= 7.5) {
+    if (narrow && (big >= 7.5 || big_w >= 15.5)) {
         ++stats.skipped;
         return;
     }
@@ -101,7 +100,7 @@ void step_parity(std::uint64_t seed, int k, ParityStats& stats) {
     // the same state and generator, each value rounded to F
     typename AF::State sf;
     for (std::size_t i = 0; i < sd.v.size(); ++i) sf.v[i] = cv<F>(sd.v[i]);
-    for (std::size_t i = 0; i < sd.w.size(); ++i) sf.w[i] = cv<F>(sd.w[i]);
+    for (std::size_t i = 0; i < sd.w.size(); ++i) sf.w[i] = cv<weight_of<F>>(sd.w[i]);
     for (std::size_t s = 0; s < sd.sigma.size(); ++s) {
         sf.sigma[s] = cv<F>(sd.sigma[s]);
         sf.eps[s] = sf.sigma[s] == F{} ? F{} : cv<F>(sd.eps[s]);  // a sigma below half an ulp is 0: no noise
@@ -126,7 +125,8 @@ void step_parity(std::uint64_t seed, int k, ParityStats& stats) {
     const typename AD::State nd = da.state();
     const typename AF::State nf = fa.state();
     for (std::size_t i = 0; i < nd.v.size(); ++i) stats.v = std::max(stats.v, std::fabs(nd.v[i] - dd(nf.v[i])) / (4 * u));
-    for (std::size_t i = 0; i < nd.w.size(); ++i) stats.w = std::max(stats.w, std::fabs(nd.w[i] - dd(nf.w[i])) / (4 * u));
+    const double uw = ulp<weight_of<F>>();
+    for (std::size_t i = 0; i < nd.w.size(); ++i) stats.w = std::max(stats.w, std::fabs(nd.w[i] - dd(nf.w[i])) / (4 * uw));
     for (std::size_t s = 0; s < nd.sigma.size(); ++s) {
         const double sg = sd.sigma[s];
         const double ep = std::fabs(sd.eps[s]);
@@ -203,9 +203,10 @@ template <class F, Rule R, Noise N> void trial0(std::uint64_t seed) {
         const double e = dd(sf.v[i]) - sd.v[i];
         REQUIRE((e <= 1e-12 && e > -4 * u));
     }
+    const double uw = ulp<weight_of<F>>();  // w is drawn in its own format
     for (std::size_t i = 0; i < sd.w.size(); ++i) {
         const double e = dd(sf.w[i]) - sd.w[i];
-        REQUIRE((e <= 1e-12 && e > -4 * u));
+        REQUIRE((e <= 1e-12 && e > -4 * uw));
     }
     for (std::size_t s = 0; s < sd.sigma.size(); ++s) {
         const double e = dd(sf.sigma[s]) - sd.sigma[s];
@@ -310,8 +311,9 @@ TEST_CASE("fixed agent: saturation keeps a wildly driven learner valid", "[fixed
         for (std::size_t j = 0; j < 6; ++j) {
             for (std::size_t k = 0; k < 7; ++k) {
                 REQUIRE(a.sigma(j, k) >= q4_12(0.0));
-                saturated = saturated || a.output_weight(j, k) == std::numeric_limits<q4_12>::max() ||
-                            a.output_weight(j, k) == std::numeric_limits<q4_12>::lowest() ||
+                using Wt = weight_of<q4_12>;
+                saturated = saturated || a.output_weight(j, k) == std::numeric_limits<Wt>::max() ||
+                            a.output_weight(j, k) == std::numeric_limits<Wt>::lowest() ||
                             a.sigma(j, k) == std::numeric_limits<q4_12>::max();
             }
         }

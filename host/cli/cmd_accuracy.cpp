@@ -22,6 +22,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace srl::cli {
@@ -182,6 +183,97 @@ template <class T> std::vector<Row> format_rows(const AccuracyOptions& o) {
             r.add_lazy(static_cast<double>(mix_stochastic(w, a, b, d.next())), ref, [&] {
                 return "d=" + num(static_cast<double>(w)) + " a=" + num(static_cast<double>(a)) + " b=" + num(static_cast<double>(b));
             });
+        }
+        rows.push_back(r);
+    }
+    // The learners' layer hooks (fixed_traits.hpp): the forward sums, the output weights'
+    // format (16-bit: one more integer bit), backpropagation's a w, the w update, eq. 4.
+    using Wt = typename tr::weight;
+    constexpr bool wide_sums = !std::is_same_v<typename tr::accumulator, T>;
+    const double w_ulp = std::ldexp(1.0, -Wt::frac_bits);
+    const double w_max = static_cast<double>(std::numeric_limits<Wt>::max());
+    const double w_min = static_cast<double>(std::numeric_limits<Wt>::lowest());
+    const std::string sum_bound = wide_sums ? "0.75 ulp + 2^-" + std::to_string(T::frac_bits + tr::sum_guard_bits) : "1.25 ulp";
+    auto unit_raw = [&] { return random_raw<T>(g, 0, static_cast<std::int64_t>(T(1).raw())); };  // [0, 1]
+    auto raw_in = [&](double lo, double hi) {
+        return random_raw<T>(g, static_cast<std::int64_t>(std::ceil(lo / ulp)), static_cast<std::int64_t>(std::floor(hi / ulp)));
+    };
+    for (std::size_t n : {4U, 7U}) {  // the hidden layer: net_k = sum_i x_i v_ik / I, the bias input 1 last
+        Row r{"hidden net, I = " + std::to_string(n), "x in [0, 1], |v| < 8", sum_bound, ulp};
+        for (std::uint64_t k = 0; k < o.samples; ++k) {
+            typename tr::accumulator sum{};
+            double ref = 0.0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const T x = i + 1 == n ? T(1) : from_raw64<T>(unit_raw());
+                const T v = from_raw64<T>(raw_in(-7.99, 7.99));
+                sum += tr::widen_product(x, v);
+                ref += static_cast<double>(x) * static_cast<double>(v);
+            }
+            ref /= static_cast<double>(n);
+            r.add_lazy(static_cast<double>(tr::narrow_div_count(sum, n)), ref, [&] { return "net=" + num(ref); });
+        }
+        rows.push_back(r);
+    }
+    for (std::size_t n : {7U, 20U}) {  // eq. 1: net_j = sum_k y_k (w_kj + eps_kj) / H
+        Row r{"output net, H = " + std::to_string(n), "y in [0,1], |w| < 16, |eps| < 4", sum_bound, ulp};
+        for (std::uint64_t k = 0; k < o.samples; ++k) {
+            typename tr::accumulator sum{};
+            double ref = 0.0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const T y = from_raw64<T>(unit_raw());
+                const auto w16 = static_cast<std::int64_t>(16.0 / w_ulp) - 1;  // the 16-bit weights' range
+                const Wt w = Wt::from_raw(static_cast<typename Wt::rep>(random_raw<Wt>(g, -w16, w16)));
+                const T e = from_raw64<T>(raw_in(-3.99, 3.99));
+                sum += tr::widen_synapse(y, w, e);
+                ref += static_cast<double>(y) * (static_cast<double>(w) + static_cast<double>(e));
+            }
+            ref /= static_cast<double>(n);
+            if (ref > max_value || ref < min_value) continue;
+            r.add_lazy(static_cast<double>(tr::narrow_div_count(sum, n)), ref, [&] { return "net=" + num(ref); });
+        }
+        rows.push_back(r);
+    }
+    {  // backpropagation: dw_kj w_kj
+        Row r{"mul_weight(a, w)", "result in range", "0.5 ulp", ulp};
+        for (std::uint64_t k = 0; k < o.samples; ++k) {
+            const T a = from_raw64<T>(raw_in(-1.0, 1.0));
+            const Wt w = Wt::from_raw(static_cast<typename Wt::rep>(random_raw<Wt>(g, static_cast<std::int64_t>(w_min / w_ulp), static_cast<std::int64_t>(w_max / w_ulp))));
+            const double ref = static_cast<double>(a) * static_cast<double>(w);
+            if (ref > max_value || ref < min_value) continue;
+            r.add_lazy(static_cast<double>(tr::mul_weight(a, w)), ref,
+                       [&] { return "a=" + num(static_cast<double>(a)) + " w=" + num(static_cast<double>(w)); });
+        }
+        rows.push_back(r);
+    }
+    {  // the w update, stochastically rounded to the weight's format (unit: one ulp of the weight)
+        Row r{"add_mul_weight(w, a, b)", std::string("a in [0,1], |b| <= 1 (") + scalar_traits<Wt>::name + ")",
+              "< 1 ulp of the weight", w_ulp};
+        DitherLcg d = DitherLcg::from_seed(o.seed + 3);
+        for (std::uint64_t k = 0; k < o.samples; ++k) {
+            const Wt w = Wt::from_raw(static_cast<typename Wt::rep>(random_raw<Wt>(g, static_cast<std::int64_t>(w_min / w_ulp) / 2, static_cast<std::int64_t>(w_max / w_ulp) / 2)));
+            const T a = from_raw64<T>(unit_raw());
+            const T b = from_raw64<T>(raw_in(-1.0, 1.0));
+            const double ref = static_cast<double>(w) + static_cast<double>(a) * static_cast<double>(b);
+            r.add_lazy(static_cast<double>(tr::add_mul_weight(w, a, b, d)), ref,
+                       [&] { return "w=" + num(static_cast<double>(w)) + " a=" + num(static_cast<double>(a)); });
+        }
+        rows.push_back(r);
+    }
+    {  // eq. 4: sigma + eta_delta (eps^2 - sigma^2) / sigma, as sigma + eta_delta (eps (eps / sigma) - sigma)
+        Row r{"reinforce_sigma (eq. 4)", "sigma < 8, |z| <= 4, |ed| <= 1/2", "1 ulp + |ed| (|eps| + 1) ulp / 2", ulp};
+        DitherLcg d = DitherLcg::from_seed(o.seed + 4);
+        for (std::uint64_t k = 0; k < o.samples; ++k) {
+            const T sigma = from_raw64<T>(raw_in(ulp, 7.99));
+            const double z = (static_cast<double>(g.next() >> 8) / 16777216.0 - 0.5) * 8.0;
+            const double eps_d = static_cast<double>(sigma) * z;
+            if (eps_d > 7.99 || eps_d < -7.99) continue;
+            const T eps(eps_d);
+            const T ed = from_raw64<T>(raw_in(-0.5, 0.5));
+            const double s = static_cast<double>(sigma), e = static_cast<double>(eps);
+            const double ref = s + static_cast<double>(ed) * (e * e - s * s) / s;
+            if (ref > max_value || ref < min_value) continue;
+            r.add_lazy(static_cast<double>(tr::reinforce_sigma(sigma, eps, ed, sigma, d)), ref,
+                       [&] { return "sigma=" + num(s) + " eps=" + num(e) + " ed=" + num(static_cast<double>(ed)); });
         }
         rows.push_back(r);
     }

@@ -16,6 +16,8 @@
 //     synapse: S = H*J, s = j*H + k;  unit: S = J, s = j;  network: S = 1, s = 0.
 // Fixed point also rounds learn()'s updates stochastically, with offsets from a generator
 // of its own (scalar_traits<T>::dither, seeded from the seed): the noise stream is the same.
+// 16-bit fixed point keeps the output weights w_kj in scalar_traits<T>::weight, a format with
+// one more integer bit (q4_12: q5_11, since |w| grows with H), and draws them in that format.
 #pragma once
 
 #include <array>
@@ -44,9 +46,15 @@ class Agent {
     static_assert(scalar_traits<T>::is_specialized,
                   "srl::Agent<T>: T needs an srl::scalar_traits specialisation (float, double, srl::fixed)");
     using tr = scalar_traits<T>;
+    static_assert(In + 1 <= tr::max_sum_terms && Hidden <= tr::max_sum_terms,
+                  "srl::Agent: I = In + 1 and Hidden must not exceed scalar_traits<T>::max_sum_terms "
+                  "(1024 for 16-bit fixed point: the forward sums' 32-bit accumulator)");
 
 public:
     using scalar_type = T;
+    /// The type of the output weights w_kj: T, except for 16-bit fixed point, which keeps them
+    /// with one more integer bit (q4_12: q5_11; scalar_traits<T>::weight).
+    using weight_type = typename tr::weight;
     using state_type = std::array<T, In>;
     using action_type = std::array<T, Out>;
 
@@ -66,7 +74,7 @@ public:
         dither_ = tr::dither::from_seed(seed);
         if (status_ != Status::ok) return;  // every array stays zero; act/learn refuse
         for (T& value : v_[0]) value = draw_initial(streams.init, params_.weight_min, params_.weight_max);
-        for (T& value : w_[0]) value = draw_initial(streams.init, params_.weight_min, params_.weight_max);
+        for (W& value : w_[0]) value = draw_initial(streams.init, tr::to_weight(params_.weight_min), tr::to_weight(params_.weight_max));
         for (T& value : sigma_[0]) value = draw_initial(streams.init, params_.sigma_min, params_.sigma_max);
         draw_noise();  // trial 0's noise
     }
@@ -102,10 +110,10 @@ public:
         // point saturates, so it has one bank and updates in place (each value is read before
         // it is overwritten).
         const unsigned next = guarded ? bank_ ^ 1U : bank_;
-        const T* const w = w_[bank_].data();
+        const W* const w = w_[bank_].data();
         const T* const v = v_[bank_].data();
         const T* const sigma = sigma_[bank_].data();
-        T* const w_next = w_[next].data();
+        W* const w_next = w_[next].data();
         T* const v_next = v_[next].data();
         T* const sigma_next = sigma_[next].data();
         Marks marks{};
@@ -124,8 +132,8 @@ public:
             SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) {
                 const std::size_t s = j * Hidden + k;
                 const T dw = delta_y[k] * eps_[sigma_index(j, k)];
-                back[k] += dw * w[s];
-                w_next[s] = tr::add_mul(w[s], eta_w, dw, dither_);
+                back[k] += tr::mul_weight(dw, w[s]);
+                w_next[s] = tr::add_mul_weight(w[s], eta_w, dw, dither_);
                 mark(marks, w_next[s]);
             }
         }
@@ -193,8 +201,8 @@ public:
         return k < Hidden && i < fan_in ? v_[bank_][k * fan_in + i] : tr::zero();
     }
     /// w_kj, the mean weight of the synapse from hidden unit k to output j.
-    T output_weight(std::size_t j, std::size_t k) const noexcept {
-        return j < Out && k < Hidden ? w_[bank_][j * Hidden + k] : tr::zero();
+    weight_type output_weight(std::size_t j, std::size_t k) const noexcept {
+        return j < Out && k < Hidden ? w_[bank_][j * Hidden + k] : weight_type{};
     }
     /// The sigma that governs synapse kj (sigma_kj, sigma_j or sigma).
     T sigma(std::size_t j, std::size_t k) const noexcept {
@@ -225,7 +233,7 @@ public:
     /// start two implementations from the same point.
     struct State {
         std::array<T, Hidden * (In + 1)> v{};
-        std::array<T, Out * Hidden> w{};
+        std::array<weight_type, Out * Hidden> w{};
         std::array<T, sigma_count> sigma{};
         std::array<T, sigma_count> eps{};
         T r_hat{};
@@ -288,6 +296,7 @@ private:
     static constexpr bool guarded = tr::has_non_finite;   // floating types: check every update
     static constexpr std::size_t banks = guarded ? 2 : 1;  // ... so they keep the old values in a second bank
     using Sum = typename tr::accumulator;                  // the forward sums (wider for 16-bit fixed point)
+    using W = weight_type;
     template <std::size_t Size> using Buffer = std::array<T, Size>;
     template <std::size_t Size> using Banked = std::array<Buffer<Size>, banks>;
     struct NoMarks {};
@@ -295,7 +304,7 @@ private:
     template <class U> struct MarksOf<U, true> { using type = typename scalar_traits<U>::finite_mark; };
     using Marks = typename MarksOf<T, guarded>::type;
 
-    static void mark(Marks& marks, T value) noexcept {
+    template <class V> static void mark(Marks& marks, V value) noexcept {
         if constexpr (guarded) {
             tr::add_finite_mark(marks, value);
         } else {
@@ -314,11 +323,11 @@ private:
         for (std::size_t i = 0; i < In; ++i) x_[i] = state[i];
         x_[In] = tr::one();  // the bias input, last
         const T* const v = v_[bank_].data();  // read once: a call on a slow path would force reloads
-        const T* const w = w_[bank_].data();
+        const W* const w = w_[bank_].data();
         // hidden layer: net_k = (sum_i v_ik x_i) / I, y_k = logistic(lambda net_k)
         for (std::size_t k = 0; k < Hidden; ++k) {
             Sum sum{};
-            SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) sum += tr::widen(tr::mul_unit(x_[i], v[k * fan_in + i]));
+            SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) sum += tr::widen_product(x_[i], v[k * fan_in + i]);
             y_[k] = tr::logistic(params_.lambda * tr::narrow_div_count(sum, fan_in));
         }
         // eq. 1: net_j = (sum_k y_k (w_kj + eps_*)) / H, o_j = logistic(lambda net_j)
@@ -331,9 +340,10 @@ private:
         return status_ = Status::ok;
     }
 
-    T draw_initial(Xoshiro128ss& g, T lo, T hi) const noexcept {
-        const T value = lo + (hi - lo) * tr::uniform01(g.next());
-        return params_.round_init ? tr::round_to_hundredths(value) : value;
+    template <class V> V draw_initial(Xoshiro128ss& g, V lo, V hi) const noexcept {
+        using vt = scalar_traits<V>;
+        const V value = lo + (hi - lo) * vt::uniform01(g.next());
+        return params_.round_init ? vt::round_to_hundredths(value) : value;
     }
 
     void draw_noise() noexcept {
@@ -343,13 +353,15 @@ private:
         noise_rng_ = g;
     }
 
-    template <class Array> static bool all_finite(const Array& a) noexcept { return tr::all_finite(a.data(), a.size()); }
+    template <class Array> static bool all_finite(const Array& a) noexcept {
+        return scalar_traits<typename Array::value_type>::all_finite(a.data(), a.size());
+    }
 
     Params<T> params_;
     Status status_;
     Xoshiro128ss noise_rng_{std::uint64_t{0}};
     Banked<Hidden * (In + 1)> v_{};       // v_[bank_][k*I + i]
-    Banked<Out * Hidden> w_{};            // w_[bank_][j*H + k]
+    std::array<std::array<W, Out * Hidden>, banks> w_{};  // w_[bank_][j*H + k]
     Banked<sigma_count> sigma_{};
     Buffer<sigma_count> eps_{};
     Buffer<In + 1> x_{};                  // the last state, bias last

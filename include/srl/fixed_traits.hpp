@@ -116,23 +116,34 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     /// N(0, 1) by the integer ziggurat (fixed_ziggurat.hpp).
     SRL_FX_ALWAYS_INLINE static T standard_normal(Xoshiro128ss& g) noexcept { return ziggurat::standard_normal_fixed<T>(g); }
 
-    /// The forward pass's sums before the division by I or H: in the same Q format with a
-    /// 32-bit raw value (q4_12: q20_12), so that sums of up to ~40 (3x3, H = 20) do not clamp
-    /// at the 16-bit range before the division brings them back; 32-bit formats keep T.
-    using accumulator = std::conditional_t<(sizeof(Rep) < 4), fixed<std::int32_t, F, wrap, R>, T>;
+    // ------------------------------------------------ the forward pass's sums
+    /// The sums before the division by I or H (and the sum behind mean_k y_k) run in the
+    /// accumulator: for 16-bit formats a 32-bit raw value with `sum_guard_bits` more fraction
+    /// bits (q4_12: Q.16), so that sums of up to ~40 (3x3, H = 20) do not clamp at the 16-bit
+    /// range before the division brings them back, and each term is its exact product floored
+    /// to Q.(F + G) (one shift) rather than rounded to T (three); 32-bit formats keep T.
+    static constexpr int sum_guard_bits = sizeof(Rep) < 4 ? (F < 4 ? F : 4) : 0;
+    using accumulator = std::conditional_t<(sizeof(Rep) < 4), fixed<std::int32_t, F + sum_guard_bits, wrap, R>, T>;
+    /// The accumulator wraps (a 32-bit add, no overflow test): sums of at most this many terms
+    /// cannot leave 32 bits. A 16-bit term |y (2 w + eps)| 2^(F + G) is below 2^(20.6), a hidden
+    /// term |x v| 2^(F + G) below 2^19; the Agent static_asserts I and H against it.
+    static constexpr std::size_t max_sum_terms = sizeof(Rep) < 4 ? 1024U : ~std::size_t{0};
     SRL_FX_ALWAYS_INLINE static constexpr accumulator widen(T x) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
             return x;
         } else {
-            return accumulator::from_raw(static_cast<std::int32_t>(x.raw()));
+            return accumulator::from_raw(static_cast<std::int32_t>(static_cast<std::int32_t>(x.raw()) * (1 << sum_guard_bits)));
         }
     }
-    /// sum / n (the constant reciprocal of n), then saturated into T.
+    /// sum / n (the constant reciprocal of n), rounded by the policy, then saturated into T.
+    /// 16-bit formats: the sum's raw value divided by n 2^G is the quotient's raw value in T,
+    /// so one division by the constant n 2^G (div_count's reciprocal) drops the guard bits too.
     SRL_FX_ALWAYS_INLINE static constexpr T narrow_div_count(accumulator sum, std::size_t n) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
             return srl::div_count(sum, n);
         } else {
-            return T::from_raw(detail::fx::saturate_to<Rep>(srl::div_count(sum, n).raw()));
+            const std::size_t scaled = n << sum_guard_bits;
+            return T::from_raw(detail::fx::saturate_to<Rep>(srl::div_count(sum, scaled).raw()));
         }
     }
     /// u b for u in [0, 1] (an input x_i, a logistic output y_k, 1 - y_k): |u b| <= |b| and u b
@@ -147,16 +158,56 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
             return u * b;
         }
     }
-    /// y (w + eps), a term of the output sums, in the accumulator: for 16-bit formats w + eps
-    /// is formed in 32 bits, so it does not saturate at T's range before the product
-    /// (y is a logistic output in [0, 1], so |y (w + eps)| < 2^(16 + F) fits).
-    SRL_FX_ALWAYS_INLINE static constexpr accumulator widen_synapse(T y, T w, T eps) noexcept {
+    /// u b for u in [0, 1] as a term of the hidden sums: 16-bit formats floor the exact 32-bit
+    /// product to the accumulator's Q.(F + G) (|error| < 2^-(F+G), one shift); others u * b.
+    SRL_FX_ALWAYS_INLINE static constexpr accumulator widen_product(T u, T b) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
-            return y * (w + eps);
+            return u * b;
         } else {
-            const auto s = static_cast<std::int32_t>(static_cast<std::int32_t>(w.raw()) + eps.raw());  // |s| <= 2^16
+            const auto p = static_cast<std::int32_t>(static_cast<std::int32_t>(u.raw()) * static_cast<std::int32_t>(b.raw()));
+            return accumulator::from_raw(detail::fx::shr_floor(p, F - sum_guard_bits));
+        }
+    }
+
+    // ------------------------------------------------ the output weights
+    /// The type of the output weights w_kj. The forward pass divides the output sums by H, so
+    /// w grows with H: the learners drive |w| to 21 on the 3x3 data (H = 20) and to 10 on the
+    /// 6x ones (H = 7; docs/FIXED_POINT.md, "Ranges"), beyond a 16-bit format's +-8. So 16-bit
+    /// formats keep w with one integer bit more (q4_12: q5_11, +-16, ulp 2^-11); the other
+    /// values keep T. 32-bit formats (q16_16 holds 32768) use T.
+    static constexpr int weight_shift = (sizeof(Rep) < 4 && F >= 2) ? 1 : 0;
+    using weight = fixed<Rep, F - weight_shift, O, R>;
+    /// A value of T as a weight, rounded by the policy, saturating (the Params' weight bounds).
+    static constexpr weight to_weight(T x) noexcept {
+        if constexpr (weight_shift == 0) {
+            return weight::from_raw(x.raw());
+        } else {
+            using W = typename T::wide;
+            return weight::from_raw(static_cast<Rep>(detail::fx::shr_round<R>(static_cast<W>(x.raw()), weight_shift)));
+        }
+    }
+    /// y (w + eps), a term of the output sums, in the accumulator: for 16-bit formats w + eps
+    /// is formed exactly in 32 bits (w 2^s + eps, so it does not saturate before the product)
+    /// and the exact product floored to Q.(F + G).
+    SRL_FX_ALWAYS_INLINE static constexpr accumulator widen_synapse(T y, weight w, T eps) noexcept {
+        if constexpr (std::is_same_v<accumulator, T>) {
+            static_assert(weight_shift == 0, "scalar_traits<fixed>: a shifted weight needs the 32-bit accumulator");
+            return y * (T::from_raw(w.raw()) + eps);
+        } else {
+            // |s| <= 3 2^15, |y s| <= 2^12 3 2^15 < 2^29
+            const auto s = static_cast<std::int32_t>(static_cast<std::int32_t>(w.raw()) * (1 << weight_shift) + eps.raw());
             const auto p = static_cast<std::int32_t>(static_cast<std::int32_t>(y.raw()) * s);
-            return accumulator::from_raw(detail::fx::shr_round<R>(p, F));
+            return accumulator::from_raw(detail::fx::shr_floor(p, F - sum_guard_bits));
+        }
+    }
+    /// a w (backpropagation's sum_j dw_kj w_kj), rounded by the policy, saturating into T.
+    SRL_FX_ALWAYS_INLINE static constexpr T mul_weight(T a, weight w) noexcept {
+        if constexpr (weight_shift == 0) {
+            return a * T::from_raw(w.raw());
+        } else {
+            using W = typename T::wide;
+            const W p = static_cast<W>(static_cast<W>(a.raw()) * static_cast<W>(w.raw()));  // Q.(2F - s)
+            return T::from_raw(detail::fx::narrow<O, Rep>(detail::fx::shr_round<R>(p, F - weight_shift)));
         }
     }
 
@@ -165,12 +216,46 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     using dither = DitherLcg;
     SRL_FX_ALWAYS_INLINE static constexpr T mul(T a, T b, dither& g) noexcept { return mul_stochastic(a, b, g.next()); }
     SRL_FX_ALWAYS_INLINE static constexpr T add_mul(T x, T a, T b, dither& g) noexcept { return add_mul_stochastic(x, a, b, g.next()); }
+    /// x + a b for an output weight x: the exact product (Q.2F) stochastically rounded to the
+    /// weight's Q.(F - s), the sum saturated once.
+    SRL_FX_ALWAYS_INLINE static constexpr weight add_mul_weight(weight x, T a, T b, dither& g) noexcept {
+        if constexpr (weight_shift == 0) {
+            return weight::from_raw(add_mul_stochastic(T::from_raw(x.raw()), a, b, g.next()).raw());
+        } else {
+            using W = typename T::wide;
+            const W p = static_cast<W>(static_cast<W>(a.raw()) * static_cast<W>(b.raw()));  // |p| <= 2^30
+            const W step = detail::fx::shr_stochastic<F + weight_shift>(p, g.next());
+            return weight::from_raw(detail::fx::narrow<O, Rep>(static_cast<W>(static_cast<W>(x.raw()) + step)));
+        }
+    }
     /// eq. 4 as sigma + eta_delta (eps (eps / divisor) - sigma): for divisor = sigma the same value
     /// as eta_delta (eps^2 - sigma^2) / sigma, but without the squares of small values (which keep
     /// no bits for a sigma of a few ulp) and the division that amplifies their rounding; where
-    /// sigma = 0 (so eps = 0, divisor 1) it adds exactly 0.
+    /// sigma = 0 (so eps = 0, divisor 1) it adds exactly 0. For 16-bit formats the bracket
+    /// eps z - sigma (z = eps / divisor) is formed in 32 bits: eps z = sigma z^2 reaches 8 for
+    /// |z| > 1 once sigma is near 8, and clamping it there held the REINFORCE sigmas down
+    /// (Stanford 3x3, REINFORCE S, last 1k: -3.8 pp against double).
     SRL_FX_ALWAYS_INLINE static constexpr T reinforce_sigma(T sigma, T eps, T eta_delta, T divisor, dither& g) noexcept {
-        return add_mul_stochastic(sigma, eta_delta, eps * (eps / divisor) - sigma, g.next());
+        const T z = eps / divisor;
+        if constexpr (sizeof(Rep) < 4) {
+            // eps z exact in 32 bits (|.| <= 2^30), rounded to Q.F: |t| <= 2^(30 - F) + 2^15 < 2^19
+            const auto ez = static_cast<std::int32_t>(static_cast<std::int32_t>(eps.raw()) * static_cast<std::int32_t>(z.raw()));
+            const auto t = static_cast<std::int32_t>(detail::fx::shr_round<R>(ez, F) - sigma.raw());
+            const std::uint32_t bits = g.next();
+            const std::int32_t ed = eta_delta.raw();
+            if (SRL_FX_LIKELY(static_cast<std::uint32_t>(ed + (1 << F)) <= (2U << F))) {
+                // |eta_delta| <= 1 (the defaults: eta_s = 1/2, |delta| <= 1): |ed t| < 2^(F + 19) <= 2^31
+                const auto p = static_cast<std::int32_t>(ed * t);
+                const auto step = detail::fx::shr_stochastic<F>(p, bits);
+                return T::from_raw(detail::fx::saturate_to<Rep>(static_cast<std::int32_t>(sigma.raw() + step)));
+            }
+            // an eta_s above 1: the product in 64 bits (on words where there is no long multiply)
+            const std::int64_t p = detail::fx::mul_wide(ed, t);
+            const std::int64_t step = detail::fx::shr_stochastic<F>(p, bits);
+            return T::from_raw(detail::fx::saturate_to<Rep>(static_cast<std::int64_t>(sigma.raw() + step)));
+        } else {
+            return add_mul_stochastic(sigma, eta_delta, eps * z - sigma, g.next());
+        }
     }
     SRL_FX_ALWAYS_INLINE static constexpr T mix(T d, T a, T b, dither& g) noexcept { return mix_stochastic(d, a, b, g.next()); }
 };

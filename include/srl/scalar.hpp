@@ -16,17 +16,24 @@
 //                                     the same check fused into loops (only when has_non_finite)
 //   T round_to_hundredths(T)          the authors' 2-decimal rounding of initial values
 //   T uniform01(uint32 bits)          [0, 1) from 32 random bits
-//   accumulator, widen(T), narrow_div_count(accumulator, n)
+//   accumulator, widen(T), narrow_div_count(accumulator, n), max_sum_terms
 //                                     the forward pass's sums (and mean_k y_k) are kept in
 //                                     `accumulator`, then divided by the dimension and narrowed
-//                                     (floating types: T itself; narrow 16-bit fixed: 32 bits)
+//                                     (floating types: T itself; narrow 16-bit fixed: 32 bits);
+//                                     a sum has at most max_sum_terms terms
+//   accumulator widen_product(u, b)   u b, u in [0, 1], as a term of the hidden sums
 //   T standard_normal(Xoshiro128ss&)  N(0, 1)
+//   weight                            the type of the output weights w_kj (T, or for 16-bit
+//                                     fixed point a format with one more integer bit)
+//   weight to_weight(T)               a T as a weight (the Params' weight bounds)
 //   accumulator widen_synapse(y, w, eps)  y (w + eps) as a term of the output sums
+//   T mul_weight(a, w)                a w (the backpropagated sum)
 // The updates of learn() (fixed point rounds them stochastically, fixed_rounding.hpp):
 //   dither                             the offsets' generator: from_seed(u64), from_state(u32),
 //                                      state(), an empty struct for floating types
 //   T mul(a, b, dither&)               a b
-//   T add_mul(x, a, b, dither&)        x + a b (the w, v and eq. 5 sigma updates)
+//   T add_mul(x, a, b, dither&)        x + a b (the v and eq. 5 sigma updates)
+//   weight add_mul_weight(w, a, b, dither&)  w + a b (the w update)
 //   T reinforce_sigma(sigma, eps, eta_delta, divisor, d&)
 //                                      sigma + eta_delta (eps^2 - sigma^2) / divisor (eq. 4; divisor is
 //                                      sigma, or 1 where sigma = 0 and so eps = 0)
@@ -131,8 +138,13 @@ template <class F> struct floating_traits {
     }
     SRL_ALWAYS_INLINE static F standard_normal(Xoshiro128ss& g) noexcept { return ziggurat::standard_normal<F>(g); }
     using accumulator = F;
+    static constexpr std::size_t max_sum_terms = ~std::size_t{0};
     static constexpr F widen(F x) noexcept { return x; }
+    static constexpr F widen_product(F u, F b) noexcept { return u * b; }
     static constexpr F narrow_div_count(F sum, std::size_t n) noexcept { return sum / static_cast<F>(n); }
+    using weight = F;
+    static constexpr F to_weight(F x) noexcept { return x; }
+    static constexpr F mul_weight(F a, F w) noexcept { return a * w; }
     // The update hooks (see the list above): plain IEEE arithmetic, exactly the expressions
     // the Agent used before the hooks existed, so float and double results are unchanged.
     struct dither {
@@ -142,6 +154,7 @@ template <class F> struct floating_traits {
     };
     static constexpr F mul(F a, F b, dither&) noexcept { return a * b; }
     static constexpr F add_mul(F x, F a, F b, dither&) noexcept { return x + a * b; }
+    static constexpr F add_mul_weight(F x, F a, F b, dither&) noexcept { return x + a * b; }
     static constexpr F reinforce_sigma(F sigma, F eps, F eta_delta, F divisor, dither&) noexcept {
         return sigma + div(eta_delta * (eps * eps - sigma * sigma), divisor);
     }
