@@ -81,8 +81,11 @@ TEST_CASE("the allocation hooks really catch allocations", "[heap]") {
     void* p = std::malloc(16);
     bool threw = false;
     try {
-        int* q = new int(3);
-        delete q;
+        // through a volatile pointer: an optimiser may elide a new/delete pair it can see whole
+        // (C++14 [expr.new]), and then -O3 builds made no allocation to catch
+        static int* volatile sink = nullptr;
+        sink = new int(3);
+        delete sink;
     } catch (const std::bad_alloc&) {
         threw = true;
     }
