@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "fixed_exact.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -19,14 +21,8 @@ using srl::q4_12;
 using tr16 = srl::scalar_traits<q4_12>;
 using W16 = tr16::weight;
 
-std::int64_t floor_shift(std::int64_t p, int f) {
-    const std::int64_t d = std::int64_t{1} << f;
-    std::int64_t q = p / d;
-    if (p % d != 0 && p < 0) --q;
-    return q;
-}
-
-template <class T> T raw(std::int64_t r) { return T::from_raw(static_cast<typename T::rep>(r)); }
+using srl_test::floor_shift;
+using srl_test::raw;
 
 }  // namespace
 

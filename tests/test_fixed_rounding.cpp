@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "fixed_exact.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -16,15 +18,8 @@ namespace {
 using srl::q16_16;
 using srl::q4_12;
 
-// floor(p / 2^F) for any p (exact, int64).
-std::int64_t floor_shift(std::int64_t p, int f) {
-    const std::int64_t d = std::int64_t{1} << f;
-    std::int64_t q = p / d;
-    if (p % d != 0 && p < 0) --q;
-    return q;
-}
-
-template <class T> T raw(std::int64_t r) { return T::from_raw(static_cast<typename T::rep>(r)); }
+using srl_test::floor_shift;
+using srl_test::raw;
 
 // Over `draws` dither words: every result is floor or ceil of the exact product, and the mean
 // of the results is the exact product to within 5 standard errors of the Bernoulli rounding.
