@@ -9,6 +9,7 @@
 
 #include "fixed_exact.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>

@@ -125,8 +125,9 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     static constexpr int sum_guard_bits = sizeof(Rep) < 4 ? (F < 4 ? F : 4) : 0;
     using accumulator = std::conditional_t<(sizeof(Rep) < 4), fixed<std::int32_t, F + sum_guard_bits, wrap, R>, T>;
     /// The accumulator wraps (a 32-bit add, no overflow test): sums of at most this many terms
-    /// cannot leave 32 bits. A 16-bit term |y (2 w + eps)| 2^(F + G) is below 2^(20.6), a hidden
-    /// term |x v| 2^(F + G) below 2^19; the Agent static_asserts I and H against it.
+    /// cannot leave 32 bits. A 16-bit output term y (2 w + eps) is at most 3 2^(15 + G) < 2^20.6 in
+    /// raw units, a hidden term x v at most 2^(15 + G) (for any F); the Agent static_asserts I and
+    /// H against it (1024 terms: at most 3 2^29).
     static constexpr std::size_t max_sum_terms = sizeof(Rep) < 4 ? 1024U : ~std::size_t{0};
     SRL_FX_ALWAYS_INLINE static constexpr accumulator widen(T x) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
@@ -194,13 +195,14 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
             static_assert(weight_shift == 0, "scalar_traits<fixed>: a shifted weight needs the 32-bit accumulator");
             return y * (T::from_raw(w.raw()) + eps);
         } else {
-            // |s| <= 3 2^15, |y s| <= 2^12 3 2^15 < 2^29
+            // |s| <= 3 2^15, |y s| <= 2^F 3 2^15 <= 3 2^28 (F <= 13 for a 16-bit Agent)
             const auto s = static_cast<std::int32_t>(static_cast<std::int32_t>(w.raw()) * (1 << weight_shift) + eps.raw());
             const auto p = static_cast<std::int32_t>(static_cast<std::int32_t>(y.raw()) * s);
             return accumulator::from_raw(detail::fx::shr_floor(p, F - sum_guard_bits));
         }
     }
-    /// a w (backpropagation's sum_j dw_kj w_kj), rounded by the policy, saturating into T.
+    /// a w (backpropagation's sum_j dw_kj w_kj), rounded by the policy, narrowed into T by the
+    /// overflow policy.
     SRL_FX_ALWAYS_INLINE static constexpr T mul_weight(T a, weight w) noexcept {
         if constexpr (weight_shift == 0) {
             return a * T::from_raw(w.raw());
@@ -238,21 +240,24 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     SRL_FX_ALWAYS_INLINE static constexpr T reinforce_sigma(T sigma, T eps, T eta_delta, T divisor, dither& g) noexcept {
         const T z = eps / divisor;
         if constexpr (sizeof(Rep) < 4) {
-            // eps z exact in 32 bits (|.| <= 2^30), rounded to Q.F: |t| <= 2^(30 - F) + 2^15 < 2^19
+            static_assert(F <= std::numeric_limits<Rep>::digits - 2, "reinforce_sigma: the bounds below need 3 integer bits");
+            // eps z exact in 32 bits (|.| <= 2^30), rounded to Q.F: |t| <= 2^(30 - F) + 2^15
             const auto ez = static_cast<std::int32_t>(static_cast<std::int32_t>(eps.raw()) * static_cast<std::int32_t>(z.raw()));
             const auto t = static_cast<std::int32_t>(detail::fx::shr_round<R>(ez, F) - sigma.raw());
             const std::uint32_t bits = g.next();
             const std::int32_t ed = eta_delta.raw();
             if (SRL_FX_LIKELY(static_cast<std::uint32_t>(ed + (1 << F)) <= (2U << F))) {
-                // |eta_delta| <= 1 (the defaults: eta_s = 1/2, |delta| <= 1): |ed t| < 2^(F + 19) <= 2^31
+                // |eta_delta| <= 1 (the defaults: eta_s = 1/2, |delta| <= 1): |ed t| <= 2^30 + 2^(15 + F),
+                // plus the offset's < 2^F: below 2^31 for every F <= 13
                 const auto p = static_cast<std::int32_t>(ed * t);
                 const auto step = detail::fx::shr_stochastic<F>(p, bits);
-                return T::from_raw(detail::fx::saturate_to<Rep>(static_cast<std::int32_t>(sigma.raw() + step)));
+                return T::from_raw(detail::fx::narrow<O, Rep>(static_cast<std::int32_t>(sigma.raw() + step)));
             }
-            // an eta_s above 1: the product in 64 bits (on words where there is no long multiply)
+            // |eta_s delta| above 1 (an eta_s above 1): the product in 64 bits (on words where there
+            // is no long multiply)
             const std::int64_t p = detail::fx::mul_wide(ed, t);
             const std::int64_t step = detail::fx::shr_stochastic<F>(p, bits);
-            return T::from_raw(detail::fx::saturate_to<Rep>(static_cast<std::int64_t>(sigma.raw() + step)));
+            return T::from_raw(detail::fx::narrow<O, Rep>(static_cast<std::int64_t>(sigma.raw() + step)));
         } else {
             return add_mul_stochastic(sigma, eta_delta, eps * z - sigma, g.next());
         }
