@@ -191,8 +191,8 @@ template <class T> std::vector<Row> format_rows(const AccuracyOptions& o) {
     using Wt = typename tr::weight;
     constexpr bool wide_sums = !std::is_same_v<typename tr::accumulator, T>;
     const double w_ulp = std::ldexp(1.0, -Wt::frac_bits);
-    const double w_max = static_cast<double>(std::numeric_limits<Wt>::max());
-    const double w_min = static_cast<double>(std::numeric_limits<Wt>::lowest());
+    const auto w_lo = static_cast<std::int64_t>(std::numeric_limits<Wt>::lowest().raw());  // the weights' raw range
+    const auto w_hi = static_cast<std::int64_t>(std::numeric_limits<Wt>::max().raw());
     const std::string sum_bound = wide_sums ? "0.75 ulp + 2^-" + std::to_string(T::frac_bits + tr::sum_guard_bits) : "1.25 ulp";
     auto unit_raw = [&] { return random_raw<T>(g, 0, static_cast<std::int64_t>(T(1).raw())); };  // [0, 1]
     auto raw_in = [&](double lo, double hi) {
@@ -222,7 +222,7 @@ template <class T> std::vector<Row> format_rows(const AccuracyOptions& o) {
             for (std::size_t i = 0; i < n; ++i) {
                 const T y = from_raw64<T>(unit_raw());
                 const auto w16 = static_cast<std::int64_t>(16.0 / w_ulp) - 1;  // the 16-bit weights' range
-                const Wt w = Wt::from_raw(static_cast<typename Wt::rep>(random_raw<Wt>(g, -w16, w16)));
+                const Wt w = from_raw64<Wt>(random_raw<Wt>(g, -w16, w16));
                 const T e = from_raw64<T>(raw_in(-3.99, 3.99));
                 sum += tr::widen_synapse(y, w, e);
                 ref += static_cast<double>(y) * (static_cast<double>(w) + static_cast<double>(e));
@@ -237,7 +237,7 @@ template <class T> std::vector<Row> format_rows(const AccuracyOptions& o) {
         Row r{"mul_weight(a, w)", "result in range", "0.5 ulp", ulp};
         for (std::uint64_t k = 0; k < o.samples; ++k) {
             const T a = from_raw64<T>(raw_in(-1.0, 1.0));
-            const Wt w = Wt::from_raw(static_cast<typename Wt::rep>(random_raw<Wt>(g, static_cast<std::int64_t>(w_min / w_ulp), static_cast<std::int64_t>(w_max / w_ulp))));
+            const Wt w = from_raw64<Wt>(random_raw<Wt>(g, w_lo, w_hi));
             const double ref = static_cast<double>(a) * static_cast<double>(w);
             if (ref > max_value || ref < min_value) continue;
             r.add_lazy(static_cast<double>(tr::mul_weight(a, w)), ref,
@@ -250,7 +250,7 @@ template <class T> std::vector<Row> format_rows(const AccuracyOptions& o) {
               "< 1 ulp of the weight", w_ulp};
         DitherLcg d = DitherLcg::from_seed(o.seed + 3);
         for (std::uint64_t k = 0; k < o.samples; ++k) {
-            const Wt w = Wt::from_raw(static_cast<typename Wt::rep>(random_raw<Wt>(g, static_cast<std::int64_t>(w_min / w_ulp) / 2, static_cast<std::int64_t>(w_max / w_ulp) / 2)));
+            const Wt w = from_raw64<Wt>(random_raw<Wt>(g, w_lo / 2, w_hi / 2));
             const T a = from_raw64<T>(unit_raw());
             const T b = from_raw64<T>(raw_in(-1.0, 1.0));
             const double ref = static_cast<double>(w) + static_cast<double>(a) * static_cast<double>(b);
