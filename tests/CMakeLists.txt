@@ -36,10 +36,10 @@ srl_add_catch_test(test_fixed_math test_fixed_math.cpp LABELS fixed)
 srl_add_catch_test(test_fixed_agent test_fixed_agent.cpp LABELS fixed)
 # The word-level paths (32 x 32 -> 64-bit products from 16-bit halves, 32-bit saturating sums)
 # against the int64 computations; and the type's and the math's whole suites built as for a
-# Cortex-M0 (SRL_FX_NO_LONG_MULTIPLY=1), so the host runs them on the words too.
+# Cortex-M0 (SRL_NO_LONG_MULTIPLY=1), so the host runs them on the words too.
 srl_add_catch_test(test_fixed_words test_fixed_words.cpp LABELS fixed)
 srl_add_catch_test(test_fixed_m0path test_fixed.cpp test_fixed_math.cpp test_fixed_words.cpp test_fixed_layers.cpp LABELS fixed)
-target_compile_definitions(test_fixed_m0path PRIVATE SRL_FX_NO_LONG_MULTIPLY=1)
+target_compile_definitions(test_fixed_m0path PRIVATE SRL_NO_LONG_MULTIPLY=1)
 srl_add_catch_test(test_fixed_rounding test_fixed_rounding.cpp LABELS fixed)
 srl_add_catch_test(test_fixed_layers test_fixed_layers.cpp LABELS fixed)
 # arm-none-eabi: Agent<q16_16>/<q4_12> on a Cortex-M0 use no floating point (nm), with a

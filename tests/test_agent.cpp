@@ -128,8 +128,8 @@ Expected by_formula(Rule rule, Noise noise) {
     return e;
 }
 
-template <class A> typename A::State chosen_state(const A& agent) {
-    typename A::State st = agent.state();
+template <class A> typename A::Snapshot chosen_state(const A& agent) {
+    typename A::Snapshot st = agent.snapshot();
     st.v = v0;
     st.w = w0;
     for (std::size_t s = 0; s < A::sigma_count; ++s) {
@@ -144,7 +144,7 @@ template <Rule R, Noise N> void check_one_trial() {
     using A = srl::Agent<double, In, H, J, R, N>;
     A agent(srl::Params<double>{}, 2024);
     const auto st = chosen_state(agent);
-    REQUIRE(agent.load_state(st) == srl::Status::ok);
+    REQUIRE(agent.restore(st) == srl::Status::ok);
 
     const Expected lit = literal(R, N);
     const Expected formula = by_formula(R, N);
@@ -160,14 +160,14 @@ template <Rule R, Noise N> void check_one_trial() {
             for (std::size_t k = 0; k < H; ++k) CHECK(agent.output_weight(j, k) == Approx(e->w[j * H + k]).epsilon(1e-13));
         for (std::size_t k = 0; k < H; ++k)
             for (std::size_t i = 0; i < I; ++i) CHECK(agent.hidden_weight(k, i) == Approx(e->v[k * I + i]).epsilon(1e-13));
-        const auto after = agent.state();
+        const auto after = agent.snapshot();
         REQUIRE(e->sigma.size() == A::sigma_count);
         for (std::size_t s = 0; s < A::sigma_count; ++s) CHECK(after.sigma[s] == Approx(e->sigma[s]).epsilon(1e-13));
         CHECK(agent.expected_reward() == Approx(e->r_hat).epsilon(1e-13));
     }
     // step 8: the next trial's noise is the new sigma times the next standard normals of the stream
     auto g = srl::Xoshiro128ss::from_state(st.rng[0], st.rng[1], st.rng[2], st.rng[3]);
-    const auto after = agent.state();
+    const auto after = agent.snapshot();
     for (std::size_t s = 0; s < A::sigma_count; ++s) {
         CHECK(after.eps[s] == after.sigma[s] * srl::ziggurat::standard_normal<double>(g));
     }
@@ -175,7 +175,7 @@ template <Rule R, Noise N> void check_one_trial() {
     for (std::size_t j = 0; j < J; ++j)
         for (std::size_t k = 0; k < H; ++k) {
             CHECK(agent.sigma(j, k) == after.sigma[A::sigma_index(j, k)]);
-            CHECK(agent.noise(j, k) == after.eps[A::sigma_index(j, k)]);
+            CHECK(agent.eps(j, k) == after.eps[A::sigma_index(j, k)]);
         }
     CHECK(agent.trials() == 1);
 }
@@ -192,40 +192,40 @@ TEST_CASE("a sigma of exactly 0 gives eps = 0 and is never updated", "[agent]") 
     auto st = chosen_state(agent);
     st.sigma[1] = 0.0;
     st.eps[1] = 0.0;
-    REQUIRE(agent.load_state(st) == srl::Status::ok);
+    REQUIRE(agent.restore(st) == srl::Status::ok);
     for (int t = 0; t < 200; ++t) {
         agent.act(x0);
         REQUIRE(agent.learn(srl::reward(t0, agent.action())) == srl::Status::ok);
         REQUIRE(agent.sigma(0, 1) == 0.0);
-        REQUIRE(agent.noise(0, 1) == 0.0);
+        REQUIRE(agent.eps(0, 1) == 0.0);
     }
     CHECK(agent.sigma(0, 0) != sigma0[0]);  // the others did learn
     // an eps on a zero sigma is an impossible state: rejected
     st.eps[1] = 0.1;
-    CHECK(agent.load_state(st) == srl::Status::invalid_state);
+    CHECK(agent.restore(st) == srl::Status::invalid_snapshot);
 }
 
 TEST_CASE("a sigma update below zero is clamped at 0, with no upper clamp", "[agent]") {
     // eq. 4 with delta = -1: sigma + 0.5 (eps^2 - sigma^2) / sigma * (-1) = 1.5 sigma - 0.5 eps^2 / sigma,
     // negative for eps = 2 sigma.
     srl::ReinforceN<double, In, H, J> agent(srl::Params<double>{}, 3);
-    auto st = agent.state();
+    auto st = agent.snapshot();
     st.sigma[0] = 0.1;
     st.eps[0] = 0.2;
     st.r_hat = 1.0;
-    REQUIRE(agent.load_state(st) == srl::Status::ok);
+    REQUIRE(agent.restore(st) == srl::Status::ok);
     agent.act(x0);
     REQUIRE(agent.learn(0.0) == srl::Status::ok);  // delta = 0 - 1 = -1
     CHECK(agent.sigma(0, 0) == 0.0);
-    CHECK(agent.noise(0, 0) == 0.0);
+    CHECK(agent.eps(0, 0) == 0.0);
 
     // and upwards nothing stops it: eq. 4 with delta = +1, eps = 3 sigma: 0.5 sigma + 0.5 * 9 sigma = 5 sigma
     srl::ReinforceN<double, In, H, J> up(srl::Params<double>{}, 3);
-    auto su = up.state();
+    auto su = up.snapshot();
     su.sigma[0] = 0.9;
     su.eps[0] = 2.7;
     su.r_hat = 0.0;
-    REQUIRE(up.load_state(su) == srl::Status::ok);
+    REQUIRE(up.restore(su) == srl::Status::ok);
     up.act(x0);
     REQUIRE(up.learn(1.0) == srl::Status::ok);
     CHECK(up.sigma(0, 0) == Approx(4.5).epsilon(1e-14));
@@ -252,7 +252,7 @@ TEST_CASE("the hidden-weight update backpropagates through the OLD output weight
     srl::Params<double> p;
     p.eta_w = 50.0;
     srl::SSRL<double, In, H, J> agent(p, 9);
-    REQUIRE(agent.load_state(chosen_state(agent)) == srl::Status::ok);
+    REQUIRE(agent.restore(chosen_state(agent)) == srl::Status::ok);
     agent.act(x0);
     const double y[H] = {agent.hidden_output(0), agent.hidden_output(1)};
     const double r = srl::reward(t0, agent.action());
@@ -293,7 +293,7 @@ TEST_CASE("initial weights and sigmas follow the documented draws", "[agent]") {
         for (std::size_t k = 0; k < 4; ++k) CHECK(agent.output_weight(j, k) == draw(-2, 2));
     const double sigma = draw(0, 1);
     CHECK(agent.sigma(1, 3) == sigma);
-    CHECK(agent.noise(0, 0) == sigma * srl::ziggurat::standard_normal<double>(streams.noise));
+    CHECK(agent.eps(0, 0) == sigma * srl::ziggurat::standard_normal<double>(streams.noise));
 
     // the authors' 2-decimal rounding, as an option
     p.round_init = true;

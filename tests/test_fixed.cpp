@@ -2,7 +2,7 @@
 // property of each operation, checked with exact integer arithmetic (int64) or exact
 // double arithmetic (every value involved has fewer than 53 significant bits).
 #include <srl/fixed.hpp>
-#include <srl/fixed_traits.hpp>
+#include <srl/fixed.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -13,7 +13,7 @@
 // The 16-bit format is compared only where no value of the trial that it keeps in 16 bits
 // exceeds its range (|x| < 7.5; the weights |w| < 15.5); where one does, it saturates by
 // design (other tests). The forward sums and eq. 4's bracket are formed in 32 bits.
-#include <srl/fixed_traits.hpp>
+#include <srl/fixed.hpp>
 #include <srl/srl.hpp>
 
 #include <catch2/catch.hpp>
@@ -67,7 +67,7 @@ void step_parity(std::uint64_t seed, int k, ParityStats& stats) {
         tr.draw(task);
         REQUIRE(da.learn(srl::reward(tr.t, da.act(tr.x))) == srl::Status::ok);
     }
-    const typename AD::State sd = da.state();
+    const typename AD::Snapshot sd = da.snapshot();
     tr.draw(task);
 
     // the largest magnitude any 16-bit value of this trial reaches (in double): v, sigma, eps,
@@ -98,7 +98,7 @@ void step_parity(std::uint64_t seed, int k, ParityStats& stats) {
     }
 
     // the same state and generator, each value rounded to F
-    typename AF::State sf;
+    typename AF::Snapshot sf;
     for (std::size_t i = 0; i < sd.v.size(); ++i) sf.v[i] = cv<F>(sd.v[i]);
     for (std::size_t i = 0; i < sd.w.size(); ++i) sf.w[i] = cv<weight_of<F>>(sd.w[i]);
     for (std::size_t s = 0; s < sd.sigma.size(); ++s) {
@@ -108,7 +108,7 @@ void step_parity(std::uint64_t seed, int k, ParityStats& stats) {
     sf.r_hat = cv<F>(sd.r_hat);
     sf.rng = sd.rng;
     AF fa(srl::Params<F>{}, seed);
-    REQUIRE(fa.load_state(sf) == srl::Status::ok);
+    REQUIRE(fa.restore(sf) == srl::Status::ok);
 
     std::array<F, In> xf{};
     std::array<F, J> tf{};
@@ -122,8 +122,8 @@ void step_parity(std::uint64_t seed, int k, ParityStats& stats) {
     REQUIRE(da.learn(srl::reward(tr.t, od)) == srl::Status::ok);
     REQUIRE(fa.learn(srl::reward(tf, of)) == srl::Status::ok);
 
-    const typename AD::State nd = da.state();
-    const typename AF::State nf = fa.state();
+    const typename AD::Snapshot nd = da.snapshot();
+    const typename AF::Snapshot nf = fa.snapshot();
     for (std::size_t i = 0; i < nd.v.size(); ++i) stats.v = std::max(stats.v, std::fabs(nd.v[i] - dd(nf.v[i])) / (4 * u));
     const double uw = ulp<weight_of<F>>();
     for (std::size_t i = 0; i < nd.w.size(); ++i) stats.w = std::max(stats.w, std::fabs(nd.w[i] - dd(nf.w[i])) / (4 * uw));
@@ -195,8 +195,8 @@ template <class F, Rule R, Noise N> void trial0(std::uint64_t seed) {
     using AF = srl::Agent<F, 6, 7, 3, R, N>;
     const AD da(srl::Params<double>{}, seed);
     const AF fa(srl::Params<F>{}, seed);
-    const auto sd = da.state();
-    const auto sf = fa.state();
+    const auto sd = da.snapshot();
+    const auto sf = fa.snapshot();
     const double u = ulp<F>();
     // lo + (hi - lo) u01: the fixed u01 is the double's rounded down to F (24 bits -> F bits)
     for (std::size_t i = 0; i < sd.v.size(); ++i) {
@@ -322,18 +322,18 @@ TEST_CASE("fixed agent: saturation keeps a wildly driven learner valid", "[fixed
     CHECK(a.trials() == 20000U);
 }
 
-TEST_CASE("fixed agent: load_state refuses a negative sigma and noise without a sigma", "[fixed][agent]") {
+TEST_CASE("fixed agent: restore refuses a negative sigma and noise without a sigma", "[fixed][agent]") {
     srl::SSRL<q16_16, 3, 4, 2> a(srl::Params<q16_16>{}, 1U);
-    auto st = a.state();
+    auto st = a.snapshot();
     auto bad = st;
     bad.sigma[0] = q16_16(-0.25);
-    CHECK(a.load_state(bad) == srl::Status::invalid_state);
+    CHECK(a.restore(bad) == srl::Status::invalid_snapshot);
     bad = st;
     bad.sigma[1] = q16_16(0.0);
     bad.eps[1] = q16_16(0.5);
-    CHECK(a.load_state(bad) == srl::Status::invalid_state);
-    CHECK(a.state().sigma == st.sigma);  // nothing changed
-    CHECK(a.load_state(st) == srl::Status::ok);
+    CHECK(a.restore(bad) == srl::Status::invalid_snapshot);
+    CHECK(a.snapshot().sigma == st.sigma);  // nothing changed
+    CHECK(a.restore(st) == srl::Status::ok);
 }
 
 TEST_CASE("fixed agent: round_init gives initial values on the 1/100 grid (to the format's rounding)",
@@ -341,7 +341,7 @@ TEST_CASE("fixed agent: round_init gives initial values on the 1/100 grid (to th
     srl::Params<q16_16> p;
     p.round_init = true;
     const srl::SURL<q16_16, 6, 7, 3> a(p, 3U);
-    const auto st = a.state();
+    const auto st = a.snapshot();
     const double half_ulp = 0.5 * ulp<q16_16>();
     for (q16_16 v : st.v) CHECK(std::fabs(dd(v) * 100.0 - std::round(dd(v) * 100.0)) <= 100.0 * half_ulp);
     for (q16_16 v : st.w) CHECK(std::fabs(dd(v) * 100.0 - std::round(dd(v) * 100.0)) <= 100.0 * half_ulp);

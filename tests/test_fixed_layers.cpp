@@ -1,8 +1,8 @@
-// The fixed-point learners' layer hooks (srl/fixed_traits.hpp): the forward sums in the
+// The fixed-point learners' layer hooks (srl/fixed.hpp): the forward sums in the
 // 32-bit accumulator with guard bits, the output weights' own format (q4_12 keeps w in
 // q5_11), the backpropagated product a w, the w update, and eq. 4's bracket in 32 bits.
 // The truth is exact integer arithmetic on the raw values (int64) and hand-derived values.
-#include <srl/fixed_traits.hpp>
+#include <srl/fixed.hpp>
 #include <srl/srl.hpp>
 
 #include <catch2/catch.hpp>

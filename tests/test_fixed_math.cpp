@@ -2,7 +2,7 @@
 // double (the independent truth): exhaustive sweeps for 16-bit formats, every value
 // of the non-saturated range for q16_16's logistic, dense sweeps elsewhere. The
 // bounds checked here are the ones published in fixed_math.hpp and docs/FIXED_POINT.md.
-#include <srl/fixed_traits.hpp>
+#include <srl/fixed.hpp>
 
 #include <catch2/catch.hpp>
 

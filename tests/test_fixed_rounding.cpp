@@ -1,8 +1,8 @@
-// Stochastic rounding of the fixed-point updates (srl/fixed_rounding.hpp). The truth is
+// Stochastic rounding of the fixed-point updates (srl/fixed/rounding.hpp). The truth is
 // exact integer arithmetic on the raw values (int64): the exact product a b 2^F, its two
 // neighbours floor and ceil, and the expectation a b over the dither.
-#include <srl/fixed_rounding.hpp>
-#include <srl/fixed_traits.hpp>
+#include <srl/fixed/rounding.hpp>
+#include <srl/fixed.hpp>
 #include <srl/srl.hpp>
 
 #include <catch2/catch.hpp>
@@ -156,7 +156,7 @@ TEST_CASE("stochastic rounding: fixed agents are deterministic per seed and keep
     A y(srl::Params<q4_12>{}, 5);
     D d(srl::Params<double>{}, 5);
     srl::Xoshiro128ss g(std::uint64_t{77});
-    typename A::State saved{};
+    typename A::Snapshot saved{};
     for (int t = 0; t < 2000; ++t) {
         std::array<q4_12, 3> s{};
         std::array<double, 3> sd{};
@@ -171,16 +171,16 @@ TEST_CASE("stochastic rounding: fixed agents are deterministic per seed and keep
         REQUIRE(y.learn(r) == srl::Status::ok);
         d.act(sd);
         REQUIRE(d.learn(0.5) == srl::Status::ok);
-        REQUIRE(x.state().rng == d.state().rng);  // same words of the noise stream consumed
-        if (t == 999) saved = x.state();
+        REQUIRE(x.snapshot().rng == d.snapshot().rng);  // same words of the noise stream consumed
+        if (t == 999) saved = x.snapshot();
     }
-    CHECK(x.state().w == y.state().w);
-    CHECK(x.state().sigma == y.state().sigma);
-    CHECK(x.state().dither == y.state().dither);
-    CHECK(d.state().dither == 0U);
+    CHECK(x.snapshot().w == y.snapshot().w);
+    CHECK(x.snapshot().sigma == y.snapshot().sigma);
+    CHECK(x.snapshot().dither == y.snapshot().dither);
+    CHECK(d.snapshot().dither == 0U);
     // resume from trial 1000's checkpoint and replay trials 1000..1999
     A z(srl::Params<q4_12>{}, 1);
-    REQUIRE(z.load_state(saved) == srl::Status::ok);
+    REQUIRE(z.restore(saved) == srl::Status::ok);
     srl::Xoshiro128ss g2(std::uint64_t{77});
     for (int t = 0; t < 2000; ++t) {
         std::array<q4_12, 3> s{};
@@ -189,8 +189,8 @@ TEST_CASE("stochastic rounding: fixed agents are deterministic per seed and keep
         const auto& o = z.act(s);
         REQUIRE(z.learn(srl::reward(std::array<q4_12, 2>{q4_12(0.3), q4_12(0.7)}, o)) == srl::Status::ok);
     }
-    CHECK(z.state().w == x.state().w);
-    CHECK(z.state().v == x.state().v);
-    CHECK(z.state().sigma == x.state().sigma);
-    CHECK(z.state().r_hat == x.state().r_hat);
+    CHECK(z.snapshot().w == x.snapshot().w);
+    CHECK(z.snapshot().v == x.snapshot().v);
+    CHECK(z.snapshot().sigma == x.snapshot().sigma);
+    CHECK(z.snapshot().r_hat == x.snapshot().r_hat);
 }

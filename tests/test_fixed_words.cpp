@@ -1,13 +1,13 @@
 // The word-level integer paths of srl::fixed (detail/fixed_int.hpp) against the plain 64-bit
 // computations they replace: the 32 x 32 -> 64-bit products from 16-bit halves that a
-// Cortex-M0 build uses (SRL_FX_NO_LONG_MULTIPLY), the rounding and narrowing on words, the
+// Cortex-M0 build uses (SRL_NO_LONG_MULTIPLY), the rounding and narrowing on words, the
 // 32-bit saturating add and subtract, and the sampler's one-rounding fast path. Every
 // comparison is for bit-for-bit equality. (The host build uses the native 64-bit paths; this
 // file calls the word functions directly, and CMake also builds test_fixed and
-// test_fixed_math with SRL_FX_NO_LONG_MULTIPLY=1 to run the whole suite on the words.)
+// test_fixed_math with SRL_NO_LONG_MULTIPLY=1 to run the whole suite on the words.)
 #include <srl/fixed.hpp>
-#include <srl/fixed_traits.hpp>
-#include <srl/fixed_ziggurat.hpp>
+#include <srl/fixed.hpp>
+#include <srl/fixed/ziggurat.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -9,7 +9,7 @@
 
 namespace {
 
-template <class A> bool same_state(const typename A::State& a, const typename A::State& b) {
+template <class A> bool same_state(const typename A::Snapshot& a, const typename A::Snapshot& b) {
     return a.v == b.v && a.w == b.w && a.sigma == b.sigma && a.eps == b.eps && a.r_hat == b.r_hat && a.rng == b.rng;
 }
 
@@ -19,7 +19,7 @@ template <class T> void check_bad_states() {
     const std::array<T, 3> good{T(0.1), T(0.5), T(0.9)};
     agent.act(good);
     REQUIRE(agent.learn(T(0.5)) == srl::Status::ok);
-    const auto before = agent.state();
+    const auto before = agent.snapshot();
     const auto action_before = agent.action();
     using lim = std::numeric_limits<T>;
     const T bad_values[] = {lim::quiet_NaN(), lim::infinity(), -lim::infinity(), T(-0.001), T(1.001), T(-1e30)};
@@ -35,7 +35,7 @@ template <class T> void check_bad_states() {
             CHECK(agent.status() == srl::Status::invalid_state);
             CHECK_FALSE(agent.pending());
             CHECK(agent.learn(T(0.5)) == srl::Status::no_action);  // nothing to learn from
-            CHECK(same_state<A>(agent.state(), before));
+            CHECK(same_state<A>(agent.snapshot(), before));
         }
     }
     // the boundaries are valid
@@ -51,18 +51,18 @@ TEST_CASE("learn rejects NaN, infinite and out-of-range rewards", "[input]") {
     A agent(srl::Params<double>{}, 7);
     const std::array<double, 3> s{0.2, 0.4, 0.6};
     agent.act(s);
-    const auto before = agent.state();
+    const auto before = agent.snapshot();
     using lim = std::numeric_limits<double>;
     for (double bad : {lim::quiet_NaN(), lim::infinity(), -lim::infinity(), -1e-9, 1.0 + 1e-9, 2.0}) {
         INFO("reward " << bad);
         CHECK(agent.learn(bad) == srl::Status::invalid_reward);
-        CHECK(same_state<A>(agent.state(), before));
+        CHECK(same_state<A>(agent.snapshot(), before));
         CHECK(agent.pending());  // the trial is still there to learn from
         CHECK(agent.trials() == 0);
     }
     CHECK(agent.learn(1.0) == srl::Status::ok);
     CHECK(agent.trials() == 1);
-    CHECK_FALSE(same_state<A>(agent.state(), before));
+    CHECK_FALSE(same_state<A>(agent.snapshot(), before));
 }
 
 TEST_CASE("learn without act, or twice for one act, is refused", "[input]") {
@@ -70,9 +70,9 @@ TEST_CASE("learn without act, or twice for one act, is refused", "[input]") {
     CHECK(agent.learn(0.5) == srl::Status::no_action);
     agent.act(std::array<double, 2>{0.5, 0.5});
     CHECK(agent.learn(0.5) == srl::Status::ok);
-    const auto before = agent.state();
+    const auto before = agent.snapshot();
     CHECK(agent.learn(0.5) == srl::Status::no_action);
-    CHECK(same_state<srl::SNRL<double, 2, 3, 1>>(agent.state(), before));
+    CHECK(same_state<srl::SNRL<double, 2, 3, 1>>(agent.snapshot(), before));
 }
 
 TEST_CASE("invalid parameters are reported and the agent refuses to run", "[input]") {
@@ -104,33 +104,33 @@ TEST_CASE("an update that would overflow is rejected and nothing changes", "[inp
     p.eta_w = 3e38f;
     using A = srl::SSRL<float, 2, 2, 2>;
     A agent(p, 3);
-    auto st = agent.state();
+    auto st = agent.snapshot();
     for (float& e : st.eps) e = 100.0f;
     for (float& s : st.sigma) s = 1.0f;
-    REQUIRE(agent.load_state(st) == srl::Status::ok);
+    REQUIRE(agent.restore(st) == srl::Status::ok);
     agent.act(std::array<float, 2>{0.5f, 0.5f});
-    const auto before = agent.state();
+    const auto before = agent.snapshot();
     CHECK(agent.learn(1.0f) == srl::Status::non_finite_update);
-    CHECK(same_state<A>(agent.state(), before));
-    const auto after = agent.state();
+    CHECK(same_state<A>(agent.snapshot(), before));
+    const auto after = agent.snapshot();
     for (float w : after.w) CHECK(srl::math::is_finite(w));
 }
 
-TEST_CASE("load_state rejects non-finite or impossible states", "[input]") {
+TEST_CASE("restore rejects non-finite or impossible states", "[input]") {
     using A = srl::SSRL<double, 2, 2, 2>;
     A agent(srl::Params<double>{}, 3);
-    const auto good = agent.state();
+    const auto good = agent.snapshot();
     auto st = good;
     st.v[3] = std::numeric_limits<double>::quiet_NaN();
-    CHECK(agent.load_state(st) == srl::Status::invalid_state);
+    CHECK(agent.restore(st) == srl::Status::invalid_snapshot);
     st = good;
     st.sigma[0] = -0.1;
-    CHECK(agent.load_state(st) == srl::Status::invalid_state);
+    CHECK(agent.restore(st) == srl::Status::invalid_snapshot);
     st = good;
     st.r_hat = 1.5;
-    CHECK(agent.load_state(st) == srl::Status::invalid_state);
-    CHECK(same_state<A>(agent.state(), good));
-    CHECK(agent.load_state(good) == srl::Status::ok);
+    CHECK(agent.restore(st) == srl::Status::invalid_snapshot);
+    CHECK(same_state<A>(agent.snapshot(), good));
+    CHECK(agent.restore(good) == srl::Status::ok);
 }
 
 TEST_CASE("out-of-range inspection indices read zero, never out of bounds", "[input]") {
@@ -140,7 +140,7 @@ TEST_CASE("out-of-range inspection indices read zero, never out of bounds", "[in
     CHECK(agent.hidden_weight(0, 2) != 0.0);  // the bias weight exists
     CHECK(agent.output_weight(2, 0) == 0.0);
     CHECK(agent.sigma(0, 3) == 0.0);
-    CHECK(agent.noise(5, 5) == 0.0);
+    CHECK(agent.eps(5, 5) == 0.0);
     CHECK(agent.hidden_output(3) == 0.0);
 }
 

@@ -133,7 +133,7 @@ void check_run(const srl::host::Dataset& data, std::uint64_t seed) {
     // Same sigma, same z, same product: trial 0's eps must be bit-identical.
     for (std::size_t j = 0; j < Out; ++j) {
         for (std::size_t k = 0; k < H; ++k) {
-            REQUIRE(a.noise(j, k) == ref.eps_of(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)));
+            REQUIRE(a.eps(j, k) == ref.eps_of(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)));
         }
     }
 

@@ -74,7 +74,7 @@ template <class A> Eigen::MatrixXd core_eps(const A& a, const srl::ref::Learner&
         for (std::size_t k = 0; k < A::hidden; ++k) {
             const auto r = static_cast<Eigen::Index>(ref.sigma_rows() == 1 ? 0 : k);
             const auto c = static_cast<Eigen::Index>(ref.sigma_cols() == 1 ? 0 : j);
-            eps(r, c) = to_d(a.noise(j, k));
+            eps(r, c) = to_d(a.eps(j, k));
         }
     }
     return eps;

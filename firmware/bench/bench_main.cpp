@@ -17,7 +17,7 @@
 //
 // Output (standard output), one record per line, `key=value` fields:
 //   fw_bench 1 learner=<name> scalar=<name> shape=<I>x<H>x<O>
-//   sizes agent=<sizeof Agent> state=<sizeof Agent::State> static_ram=<.data+.bss>
+//   sizes agent=<sizeof Agent> snapshot=<sizeof Agent::Snapshot> static_ram=<.data+.bss>
 //   calibration instructions=<exact count> ticks=<t> empty_ticks=<t of two back-to-back reads>
 //   trials n=<N> learned=<n> rejected=<n> ticks=<t> stack=<bytes>
 //   act n=<N> ok=<n> ticks=<t>
@@ -228,7 +228,7 @@ int main() {
     line.str("fw_bench 1 learner=").str(learner_name).str(" scalar=").str(tr::name).str(" shape=")
         .dec(SRL_FW_IN).put('x').dec(SRL_FW_HIDDEN).put('x').dec(SRL_FW_OUT);
     emit(out, line);
-    line.str("sizes agent=").dec(sizeof(Learner)).str(" state=").dec(sizeof(Learner::State))
+    line.str("sizes agent=").dec(sizeof(Learner)).str(" snapshot=").dec(sizeof(Learner::Snapshot))
         .str(" static_ram=").dec(srl_fw::static_ram_bytes());
     emit(out, line);
 

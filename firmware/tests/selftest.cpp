@@ -188,14 +188,14 @@ bool overflow_is_refused() {
     p.eta_w = 3e38f;
     using A = srl::SSRL<float, 2, 2, 2>;
     static A agent(p, 3);
-    auto st = agent.state();
+    auto st = agent.snapshot();
     for (float& e : st.eps) e = 100.0f;
     for (float& s : st.sigma) s = 1.0f;
-    if (agent.load_state(st) != srl::Status::ok) return false;
+    if (agent.restore(st) != srl::Status::ok) return false;
     agent.act(std::array<float, 2>{0.5f, 0.5f});
-    const auto before = agent.state();
+    const auto before = agent.snapshot();
     if (agent.learn(1.0f) != srl::Status::non_finite_update) return false;
-    const auto after = agent.state();
+    const auto after = agent.snapshot();
     return after.w == before.w && after.v == before.v && after.sigma == before.sigma && after.eps == before.eps;
 }
 

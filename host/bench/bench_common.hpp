@@ -11,8 +11,8 @@
 #include <srl/srl.hpp>
 #include <srl_ref/learner.hpp>
 
-#if __has_include(<srl/fixed_traits.hpp>)
-#include <srl/fixed_traits.hpp>
+#if __has_include(<srl/fixed.hpp>)
+#include <srl/fixed.hpp>
 #define SRL_BENCH_HAS_FIXED 1
 #endif
 
@@ -217,7 +217,7 @@ private:
     void restart() {
         using AgentT = Agent<double, In, H, J, R, N>;
         const AgentT agent(Params<double>{}, ++seed_);
-        const typename AgentT::State st = agent.state();
+        const typename AgentT::Snapshot st = agent.snapshot();
         constexpr auto I = static_cast<Eigen::Index>(In + 1);
         constexpr auto Hi = static_cast<Eigen::Index>(H);
         constexpr auto Ji = static_cast<Eigen::Index>(J);

@@ -400,7 +400,7 @@ void print_header(const Options& opt) {
 #ifdef SRL_BENCH_HAS_FIXED
                 "q16_16, q4_12 measured"
 #else
-                "not available (srl/fixed_traits.hpp missing)"
+                "not available (srl/fixed.hpp missing)"
 #endif
     );
     std::printf("- method: one thread; median of %d repetitions of ~%.3g s each, thread CPU time; "

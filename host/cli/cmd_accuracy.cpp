@@ -6,7 +6,7 @@
 // seeded random samples elsewhere. Deterministic: same options, same tables.
 #include "commands.hpp"
 
-#include <srl/fixed_traits.hpp>
+#include <srl/fixed.hpp>
 #include <srl/random.hpp>
 #include <srl/scalar.hpp>
 #include <srl/ziggurat.hpp>
@@ -146,7 +146,7 @@ template <class T> std::vector<Row> format_rows(const AccuracyOptions& o) {
         });
         rows.push_back(r);
     }
-    {  // stochastic rounding of the updates (srl/fixed_rounding.hpp): floor or ceil of a b
+    {  // stochastic rounding of the updates (srl/fixed/rounding.hpp): floor or ceil of a b
         Row r{"mul_stochastic(a, b)", "result in range", "< 1 ulp", ulp};
         DitherLcg d = DitherLcg::from_seed(o.seed);
         each_pair([&](std::int64_t a, std::int64_t b) {

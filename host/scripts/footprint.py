@@ -151,7 +151,7 @@ def measure(tree, cpu, machine, hz, variant):
              f"ticks = {r['cal_measured']:.0f} instructions at {instr_per_tick} instructions per tick: "
              "the tick-to-instruction conversion (SysTick clock or -icount) is not what this script assumes")
     sizes = fields(p.stdout, "sizes")
-    r["state"] = int(sizes["state"])
+    r["snapshot"] = int(sizes["snapshot"])
     if int(sizes["agent"]) != r["agent"]:
         fail(f"{bench}: sizeof(Agent) {sizes['agent']} differs from the app's {r['agent']}")
     t = fields(p.stdout, "trials")
@@ -190,13 +190,13 @@ def scalar_label(r):
 
 def table(rows, names, learner_column):
     head = ["target"] + (["learner"] if learner_column else []) + [
-        "scalar", "flash (B)", "static RAM (B)", "Agent (B)", "Agent::State (B)", "stack, app (B)",
+        "scalar", "flash (B)", "static RAM (B)", "Agent (B)", "Agent::Snapshot (B)", "stack, app (B)",
         "stack, trial (B)", "instr/trial", "of which act()", "instr/normal draw"]
     out = ["| " + " | ".join(head) + " |", "|" + "|".join(["---"] + ["---:" if i > (1 + learner_column) else "---"
                                                             for i in range(1, len(head))]) + "|"]
     for r in rows:
         cells = [names[r["cpu"]]] + ([r["learner"]] if learner_column else []) + [
-            scalar_label(r), f"{r['flash']:,}", f"{r['ram']:,}", f"{r['agent']:,}", f"{r['state']:,}",
+            scalar_label(r), f"{r['flash']:,}", f"{r['ram']:,}", f"{r['agent']:,}", f"{r['snapshot']:,}",
             f"{r['app_stack']:,}", f"{r['learner_stack']:,}", f"{r['per_trial']:,.0f}", f"{r['per_act']:,.0f}",
             f"{r['per_normal']:.1f}"]
         out.append("| " + " | ".join(cells) + " |")
@@ -300,7 +300,7 @@ def report(results, o2_results, names, machines, elapsed):
                  f"The Agent is {b['agent']:,} B in q4_12 against {a['agent']:,} B in q16_16 (16-bit values); "
                  f"q16_16 is slower because every product is a 32 x 32 -> 64-bit multiply, which the M0 has no "
                  f"instruction for: srl forms it from four 16 x 16 -> 32-bit `muls` on 32-bit words "
-                 f"(`SRL_FX_NO_LONG_MULTIPLY`, docs/FIXED_POINT.md; a libgcc `__aeabi_lmul` call would be ~60 "
+                 f"(`SRL_NO_LONG_MULTIPLY`, docs/FIXED_POINT.md; a libgcc `__aeabi_lmul` call would be ~60 "
                  f"instructions), where q4_12's is one `muls`. Flash {b['flash']:,} B against {a['flash']:,} B, "
                  f"static RAM {b['ram']:,} B against {a['ram']:,} B. "
                  f"A normal draw costs {b['per_normal']:.1f} and {a['per_normal']:.1f} instructions "
@@ -317,7 +317,7 @@ def report(results, o2_results, names, machines, elapsed):
              "It includes the semihosting runtime, the CSV parser (soft double on every target but the M7) "
              "and the trace printer, not only the learner.")
     L.append("- **Agent**: `sizeof(Agent)`, the size of the app's static `agent_storage` (`arm-none-eabi-nm -S`), "
-             "also printed by the firmware; **Agent::State** is what a checkpoint (`state()`/`load_state()`) holds: "
+             "also printed by the firmware; **Agent::Snapshot** is what `snapshot()`/`restore()` hold: "
              "weights, sigmas, this trial's noise, r_hat and the generator.")
     L.append("- **Stack, app**: the deepest stack the example application used over a run of its built-in "
              "200-row synthetic data set, from the startup code's stack painting (free RAM filled with a "

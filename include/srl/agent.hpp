@@ -209,7 +209,7 @@ public:
         return j < Out && k < Hidden ? sigma_[bank_][sigma_index(j, k)] : tr::zero();
     }
     /// The eps on synapse kj for the current trial.
-    T noise(std::size_t j, std::size_t k) const noexcept {
+    T eps(std::size_t j, std::size_t k) const noexcept {
         return j < Out && k < Hidden ? eps_[sigma_index(j, k)] : tr::zero();
     }
     /// y_k from the last act().
@@ -231,7 +231,7 @@ public:
     /// v[k*I + i], w[j*H + k], sigma[s], eps[s] (this trial's noise), the expected
     /// reward, the noise generator and (fixed point) the rounding dither. Save it to flash; load it to resume, or to
     /// start two implementations from the same point.
-    struct State {
+    struct Snapshot {
         std::array<T, Hidden * (In + 1)> v{};
         std::array<weight_type, Out * Hidden> w{};
         std::array<T, sigma_count> sigma{};
@@ -241,8 +241,8 @@ public:
         std::uint32_t dither = 0;  ///< fixed point: the stochastic-rounding generator (floating types: 0)
     };
 
-    State state() const noexcept {
-        State st;
+    Snapshot snapshot() const noexcept {
+        Snapshot st;
         st.v = v_[bank_];
         st.w = w_[bank_];
         st.sigma = sigma_[bank_];
@@ -253,18 +253,18 @@ public:
         return st;
     }
 
-    /// Replaces the learned state. Rejected (invalid_state, nothing changed) when a
+    /// Replaces the learned state. Rejected (invalid_snapshot, nothing changed) when a
     /// value is non-finite, a sigma is negative, an eps is non-zero where its sigma
     /// is zero, or r_hat is outside [0,1]. Any pending act() is cancelled.
-    Status load_state(const State& st) noexcept {
+    Status restore(const Snapshot& st) noexcept {
         if (!params_ok()) return status_ = Status::invalid_params;
         if (!all_finite(st.v) || !all_finite(st.w) || !all_finite(st.sigma) || !all_finite(st.eps) ||
             !(st.r_hat >= tr::zero() && st.r_hat <= tr::one())) {
-            return status_ = Status::invalid_state;
+            return status_ = Status::invalid_snapshot;
         }
         for (std::size_t s = 0; s < sigma_count; ++s) {
             if (st.sigma[s] < tr::zero() || (st.sigma[s] == tr::zero() && !(st.eps[s] == tr::zero()))) {
-                return status_ = Status::invalid_state;
+                return status_ = Status::invalid_snapshot;
             }
         }
         v_[bank_] = st.v;

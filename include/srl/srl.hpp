@@ -3,7 +3,7 @@
 #pragma once
 
 #include "agent.hpp"
-#include "fixed_traits.hpp"
+#include "fixed.hpp"
 #include "math.hpp"
 #include "params.hpp"
 #include "random.hpp"

@@ -127,7 +127,7 @@ template <class F> SRL_NOINLINE NormalDraw<F> standard_normal_slow(Xoshiro128ss 
 /// m * (-w) = -(m * w) exactly, no branch and no multiply by +-1). The wedge and the
 /// tail are the out-of-line rest (detail::standard_normal_slow). Always inlined, also
 /// at -Os: a call would take the generator's address and keep its state in memory.
-template <class F> SRL_ALWAYS_INLINE inline F standard_normal(Xoshiro128ss& g) noexcept {
+template <class F> SRL_ALWAYS_INLINE F standard_normal(Xoshiro128ss& g) noexcept {
     static_assert(sizeof(F) == 4 || sizeof(F) == 8, "floating-point sampler: float or double");
     const std::uint32_t u = g.next();
     const std::uint32_t m = u >> 9;

@@ -2,7 +2,7 @@
 // srl::q16_16 and srl::q4_12, compiled for a Cortex-M0 (no FPU, soft-float ABI).
 // The object must reference no soft-float helper and no libm function: act() and
 // learn() (and construction, the reward and the sampler) are integer code.
-#include <srl/fixed_traits.hpp>
+#include <srl/fixed.hpp>
 #include <srl/srl.hpp>
 
 #include <array>

@@ -1,5 +1,5 @@
 // The experiment's trial loops for srl::q4_12 (see run_learners.hpp).
-#include <srl/fixed_traits.hpp>
+#include <srl/fixed.hpp>
 
 #include "run_learners.hpp"
 

@@ -1,26 +1,43 @@
-// Compiler hints shared by the core's headers.
+// The core's compiler hints and target switches: one macro family, SRL_*.
 #pragma once
 
+// SRL_ALWAYS_INLINE forces inlining where a call would cost more than the body: the
+// operators and helpers of srl::fixed (a few instructions each, which -Os would outline),
+// functions whose arguments must fold at compile time (div_count's reciprocal of a constant
+// dimension), and generator steps whose state would otherwise go to memory.
+// SRL_NOINLINE keeps rare slow paths out of the hot loop.
 #if defined(__GNUC__) || defined(__clang__)
-#define SRL_LIKELY(x) __builtin_expect(!!(x), 1)
+#define SRL_ALWAYS_INLINE __attribute__((always_inline)) inline
 #define SRL_NOINLINE __attribute__((noinline))
-/// Forces inlining where a call would cost more than the body, and would put a generator's
-/// state in memory (GCC at -Os does not inline Xoshiro128ss::next() or the sampler on its own).
-#define SRL_ALWAYS_INLINE __attribute__((always_inline))
+#define SRL_LIKELY(x) __builtin_expect(!!(x), 1)
+#define SRL_UNLIKELY(x) __builtin_expect(!!(x), 0)
 #else
-#define SRL_LIKELY(x) (x)
+#define SRL_ALWAYS_INLINE inline
 #define SRL_NOINLINE
-#define SRL_ALWAYS_INLINE
+#define SRL_LIKELY(x) (x)
+#define SRL_UNLIKELY(x) (x)
 #endif
 
 /// Unroll the loop that follows completely when its trip count is a small constant (the
 /// network's dimensions): the indices fold into addressing and the loop overhead goes, which
-/// -Os would otherwise keep (measured on Cortex-M4F: docs/PERFORMANCE.md). Loops longer than
-/// 8 are unrolled by 8.
+/// -Os would otherwise keep. Loops longer than 8 are unrolled by 8.
 #if defined(__clang__)
 #define SRL_UNROLL _Pragma("clang loop unroll_count(8)")
 #elif defined(__GNUC__)
 #define SRL_UNROLL _Pragma("GCC unroll 8")
 #else
 #define SRL_UNROLL
+#endif
+
+// SRL_NO_LONG_MULTIPLY: the target has no 32 x 32 -> 64-bit multiply instruction (ARMv6-M,
+// ARMv8-M Baseline, RISC-V without the M extension: a 64-bit product is a library call).
+// Then srl::fixed's 32-bit products and the Gaussian sampler build the 64-bit product from
+// four 16 x 16 -> 32-bit multiplies (detail::fx::mul_wide), bit for bit the same result.
+// Define it to 0 or 1 to override the detection.
+#ifndef SRL_NO_LONG_MULTIPLY
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+#define SRL_NO_LONG_MULTIPLY 1
+#else
+#define SRL_NO_LONG_MULTIPLY 0
+#endif
 #endif

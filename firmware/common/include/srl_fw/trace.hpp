@@ -18,8 +18,8 @@
 #include <cstdint>
 
 #include <srl/srl.hpp>
-#if __has_include(<srl/fixed_traits.hpp>)
-#include <srl/fixed_traits.hpp>  // the fixed-point scalar types (srl::q16_16, srl::q4_12)
+#if __has_include(<srl/fixed.hpp>)
+#include <srl/fixed.hpp>  // the fixed-point scalar types (srl::q16_16, srl::q4_12)
 #endif
 
 #include "srl_fw/csv.hpp"

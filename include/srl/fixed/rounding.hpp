@@ -15,9 +15,9 @@
 #include <limits>
 #include <type_traits>
 
-#include "detail/fixed_int.hpp"
+#include "int.hpp"
 #include "fixed.hpp"
-#include "random.hpp"
+#include "../random.hpp"
 
 namespace srl {
 
@@ -34,7 +34,7 @@ public:
         SplitMix64 mix(seed ^ 0xD17E4B175A11CE5DULL);
         return DitherLcg(static_cast<std::uint32_t>(mix.next() >> 32));
     }
-    SRL_FX_ALWAYS_INLINE constexpr std::uint32_t next() noexcept {
+    SRL_ALWAYS_INLINE constexpr std::uint32_t next() noexcept {
         state_ = static_cast<std::uint32_t>(state_ * 1664525U + 1013904223U);
         return state_;
     }
@@ -50,7 +50,7 @@ namespace detail::fx {
 
 /// floor((p + u) / 2^F), u the top F bits of `bits`: p / 2^F rounded down or up, up with
 /// probability frac(p / 2^F). p is the exact raw product of two values (2F fraction bits).
-template <int F, class W> SRL_FX_ALWAYS_INLINE constexpr W shr_stochastic(W p, std::uint32_t bits) noexcept {
+template <int F, class W> SRL_ALWAYS_INLINE constexpr W shr_stochastic(W p, std::uint32_t bits) noexcept {
     static_assert(F >= 1 && F <= 31, "shr_stochastic: 1 <= F <= 31");
     const auto u = static_cast<W>(bits >> (32 - F));  // uniform on [0, 2^F)
     return shr_floor(static_cast<W>(p + u), F);      // |p| <= 2^(2 digits): p + u does not overflow
@@ -61,7 +61,7 @@ template <int F, class W> SRL_FX_ALWAYS_INLINE constexpr W shr_stochastic(W p, s
 /// a * b stochastically rounded to T (saturating): T(floor(a b) or ceil(a b)), the
 /// expectation over the dither being exactly a b (when no saturation occurs).
 template <class Rep, int F, class O, class R>
-SRL_FX_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> mul_stochastic(fixed<Rep, F, O, R> a, fixed<Rep, F, O, R> b,
+SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> mul_stochastic(fixed<Rep, F, O, R> a, fixed<Rep, F, O, R> b,
                                              std::uint32_t bits) noexcept {
     using T = fixed<Rep, F, O, R>;
     using W = typename T::wide;
@@ -71,7 +71,7 @@ SRL_FX_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> mul_stochastic(fixed<Rep, F, 
 
 /// x + a * b, the product stochastically rounded, the sum saturated once.
 template <class Rep, int F, class O, class R>
-SRL_FX_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> add_mul_stochastic(fixed<Rep, F, O, R> x, fixed<Rep, F, O, R> a,
+SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> add_mul_stochastic(fixed<Rep, F, O, R> x, fixed<Rep, F, O, R> a,
                                                  fixed<Rep, F, O, R> b, std::uint32_t bits) noexcept {
     using T = fixed<Rep, F, O, R>;
     using W = typename T::wide;
@@ -88,7 +88,7 @@ namespace srl {
 /// products exact in the wide type, one stochastic rounding, so r_hat is not biased upward by
 /// the ties of d = 1/2 (round to nearest would raise it by one ulp on average).
 template <class Rep, int F, class O, class R>
-SRL_FX_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> mix_stochastic(fixed<Rep, F, O, R> d, fixed<Rep, F, O, R> a, fixed<Rep, F, O, R> b,
+SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> mix_stochastic(fixed<Rep, F, O, R> d, fixed<Rep, F, O, R> a, fixed<Rep, F, O, R> b,
                                              std::uint32_t bits) noexcept {
     using T = fixed<Rep, F, O, R>;
     using W = typename T::wide;

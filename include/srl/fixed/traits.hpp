@@ -13,13 +13,13 @@
 #include <limits>
 #include <type_traits>
 
-#include "detail/fixed_int.hpp"
+#include "int.hpp"
 #include "fixed.hpp"
-#include "fixed_math.hpp"
-#include "fixed_rounding.hpp"
-#include "fixed_ziggurat.hpp"
-#include "random.hpp"
-#include "scalar.hpp"
+#include "math.hpp"
+#include "rounding.hpp"
+#include "ziggurat.hpp"
+#include "../random.hpp"
+#include "../scalar.hpp"
 
 namespace srl {
 namespace detail::fx {
@@ -87,10 +87,10 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
         return T::from_raw(detail::fx::narrow<O, Rep>(detail::fx::div_round<R>(n, d)));
     }
     /// x / n by the constant reciprocal of n (fixed_math.hpp).
-    SRL_FX_ALWAYS_INLINE static constexpr T div_count(T x, std::size_t n) noexcept { return srl::div_count(x, n); }
+    SRL_ALWAYS_INLINE static constexpr T div_count(T x, std::size_t n) noexcept { return srl::div_count(x, n); }
     /// a / b rounded by the policy; b == 0 saturates by the sign of a (never traps).
     static constexpr T div(T a, T b) noexcept { return a / b; }
-    SRL_FX_ALWAYS_INLINE static constexpr T abs(T x) noexcept { return srl::abs(x); }
+    SRL_ALWAYS_INLINE static constexpr T abs(T x) noexcept { return srl::abs(x); }
     static constexpr T logistic(T z) noexcept { return srl::logistic(z); }
     static constexpr bool is_finite(T) noexcept { return true; }
     static constexpr bool all_finite(const T*, std::size_t) noexcept { return true; }
@@ -114,7 +114,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
         return T::from_raw(static_cast<Rep>(bits >> (32 - F)));
     }
     /// N(0, 1) by the integer ziggurat (fixed_ziggurat.hpp).
-    SRL_FX_ALWAYS_INLINE static T standard_normal(Xoshiro128ss& g) noexcept { return ziggurat::standard_normal_fixed<T>(g); }
+    SRL_ALWAYS_INLINE static T standard_normal(Xoshiro128ss& g) noexcept { return ziggurat::standard_normal_fixed<T>(g); }
 
     // ------------------------------------------------ the forward pass's sums
     /// The sums before the division by I or H (and the sum behind mean_k y_k) run in the
@@ -129,7 +129,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     /// raw units, a hidden term x v at most 2^(15 + G) (for any F); the Agent static_asserts I and
     /// H against it (1024 terms: at most 3 2^29).
     static constexpr std::size_t max_sum_terms = sizeof(Rep) < 4 ? 1024U : ~std::size_t{0};
-    SRL_FX_ALWAYS_INLINE static constexpr accumulator widen(T x) noexcept {
+    SRL_ALWAYS_INLINE static constexpr accumulator widen(T x) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
             return x;
         } else {
@@ -139,7 +139,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     /// sum / n (the constant reciprocal of n), rounded by the policy, then saturated into T.
     /// 16-bit formats: the sum's raw value divided by n 2^G is the quotient's raw value in T,
     /// so one division by the constant n 2^G (div_count's reciprocal) drops the guard bits too.
-    SRL_FX_ALWAYS_INLINE static constexpr T narrow_div_count(accumulator sum, std::size_t n) noexcept {
+    SRL_ALWAYS_INLINE static constexpr T narrow_div_count(accumulator sum, std::size_t n) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
             return srl::div_count(sum, n);
         } else {
@@ -151,7 +151,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     /// has b's sign, so the rounded product always fits and needs no saturation test. The same
     /// value as u * b (for 16-bit formats rounding to nearest: the product in 32 bits, rounded,
     /// stored; other formats use operator*).
-    SRL_FX_ALWAYS_INLINE static constexpr T mul_unit(T u, T b) noexcept {
+    SRL_ALWAYS_INLINE static constexpr T mul_unit(T u, T b) noexcept {
         if constexpr (sizeof(Rep) <= 2 && F > 0 && std::is_same_v<R, nearest>) {
             const auto p = static_cast<std::int32_t>(static_cast<std::int32_t>(u.raw()) * static_cast<std::int32_t>(b.raw()));
             return T::from_raw(static_cast<Rep>(detail::fx::shr_round<nearest>(p, F)));
@@ -161,7 +161,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     }
     /// u b for u in [0, 1] as a term of the hidden sums: 16-bit formats floor the exact 32-bit
     /// product to the accumulator's Q.(F + G) (|error| < 2^-(F+G), one shift); others u * b.
-    SRL_FX_ALWAYS_INLINE static constexpr accumulator widen_product(T u, T b) noexcept {
+    SRL_ALWAYS_INLINE static constexpr accumulator widen_product(T u, T b) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
             return u * b;
         } else {
@@ -190,7 +190,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     /// y (w + eps), a term of the output sums, in the accumulator: for 16-bit formats w + eps
     /// is formed exactly in 32 bits (w 2^s + eps, so it does not saturate before the product)
     /// and the exact product floored to Q.(F + G).
-    SRL_FX_ALWAYS_INLINE static constexpr accumulator widen_synapse(T y, weight w, T eps) noexcept {
+    SRL_ALWAYS_INLINE static constexpr accumulator widen_synapse(T y, weight w, T eps) noexcept {
         if constexpr (std::is_same_v<accumulator, T>) {
             static_assert(weight_shift == 0, "scalar_traits<fixed>: a shifted weight needs the 32-bit accumulator");
             return y * (T::from_raw(w.raw()) + eps);
@@ -203,7 +203,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     }
     /// a w (backpropagation's sum_j dw_kj w_kj), rounded by the policy, narrowed into T by the
     /// overflow policy.
-    SRL_FX_ALWAYS_INLINE static constexpr T mul_weight(T a, weight w) noexcept {
+    SRL_ALWAYS_INLINE static constexpr T mul_weight(T a, weight w) noexcept {
         if constexpr (weight_shift == 0) {
             return a * T::from_raw(w.raw());
         } else {
@@ -216,11 +216,11 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     // ------------------------------------------------ the updates: stochastic rounding
     // (fixed_rounding.hpp; docs/FIXED_POINT.md, "Learning parity"). One dither draw per call.
     using dither = DitherLcg;
-    SRL_FX_ALWAYS_INLINE static constexpr T mul(T a, T b, dither& g) noexcept { return mul_stochastic(a, b, g.next()); }
-    SRL_FX_ALWAYS_INLINE static constexpr T add_mul(T x, T a, T b, dither& g) noexcept { return add_mul_stochastic(x, a, b, g.next()); }
+    SRL_ALWAYS_INLINE static constexpr T mul(T a, T b, dither& g) noexcept { return mul_stochastic(a, b, g.next()); }
+    SRL_ALWAYS_INLINE static constexpr T add_mul(T x, T a, T b, dither& g) noexcept { return add_mul_stochastic(x, a, b, g.next()); }
     /// x + a b for an output weight x: the exact product (Q.2F) stochastically rounded to the
     /// weight's Q.(F - s), the sum saturated once.
-    SRL_FX_ALWAYS_INLINE static constexpr weight add_mul_weight(weight x, T a, T b, dither& g) noexcept {
+    SRL_ALWAYS_INLINE static constexpr weight add_mul_weight(weight x, T a, T b, dither& g) noexcept {
         if constexpr (weight_shift == 0) {
             return weight::from_raw(add_mul_stochastic(T::from_raw(x.raw()), a, b, g.next()).raw());
         } else {
@@ -237,7 +237,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     /// eps z - sigma (z = eps / divisor) is formed in 32 bits: eps z = sigma z^2 reaches 8 for
     /// |z| > 1 once sigma is near 8, and clamping it there held the REINFORCE sigmas down
     /// (Stanford 3x3, REINFORCE S, last 1k: -3.8 pp against double).
-    SRL_FX_ALWAYS_INLINE static constexpr T reinforce_sigma(T sigma, T eps, T eta_delta, T divisor, dither& g) noexcept {
+    SRL_ALWAYS_INLINE static constexpr T reinforce_sigma(T sigma, T eps, T eta_delta, T divisor, dither& g) noexcept {
         const T z = eps / divisor;
         if constexpr (sizeof(Rep) < 4) {
             static_assert(F <= std::numeric_limits<Rep>::digits - 2, "reinforce_sigma: the bounds below need 3 integer bits");
@@ -246,7 +246,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
             const auto t = static_cast<std::int32_t>(detail::fx::shr_round<R>(ez, F) - sigma.raw());
             const std::uint32_t bits = g.next();
             const std::int32_t ed = eta_delta.raw();
-            if (SRL_FX_LIKELY(static_cast<std::uint32_t>(ed + (1 << F)) <= (2U << F))) {
+            if (SRL_LIKELY(static_cast<std::uint32_t>(ed + (1 << F)) <= (2U << F))) {
                 // |eta_delta| <= 1 (the defaults: eta_s = 1/2, |delta| <= 1): |ed t| <= 2^30 + 2^(15 + F),
                 // plus the offset's < 2^F: below 2^31 for every F <= 13
                 const auto p = static_cast<std::int32_t>(ed * t);
@@ -262,7 +262,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
             return add_mul_stochastic(sigma, eta_delta, eps * z - sigma, g.next());
         }
     }
-    SRL_FX_ALWAYS_INLINE static constexpr T mix(T d, T a, T b, dither& g) noexcept { return mix_stochastic(d, a, b, g.next()); }
+    SRL_ALWAYS_INLINE static constexpr T mix(T d, T a, T b, dither& g) noexcept { return mix_stochastic(d, a, b, g.next()); }
 };
 
 }  // namespace srl

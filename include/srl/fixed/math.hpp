@@ -18,9 +18,9 @@
 #include <cstdint>
 #include <limits>
 
-#include "detail/fixed_int.hpp"
+#include "int.hpp"
 #include "fixed.hpp"
-#include "math.hpp"
+#include "../math.hpp"
 
 namespace srl {
 
@@ -79,7 +79,7 @@ constexpr std::uint32_t exp_neg_q31(std::uint32_t t_q28) noexcept {
         // (round(f p / 2^31) fits 32 bits: on words, without a 64-bit multiply or shift, where
         // the target has no long multiply)
         const std::int32_t p32 = srl::detail::fx::wrap_to<std::int32_t>(p);
-        if (SRL_FX_NO_LONG_MULTIPLY && p == p32) {
+        if (SRL_NO_LONG_MULTIPLY && p == p32) {
             p = c[k] + srl::detail::fx::mul_shr_words<saturate, nearest, 31>(static_cast<std::int32_t>(f), p32);
         } else {
             p = c[k] + srl::detail::fx::shr_round<nearest>(static_cast<std::int64_t>(f * p), 31);  // |f p| < 2^62
@@ -139,7 +139,7 @@ constexpr std::uint32_t logistic_half_q29(std::uint32_t p) noexcept {
 }
 
 /// round(2^k / n) for n >= 2 and k < bits(U) (0 for n = 0), in the unsigned type U.
-template <class U> SRL_FX_ALWAYS_INLINE constexpr U reciprocal(std::size_t n, int k) noexcept {
+template <class U> SRL_ALWAYS_INLINE constexpr U reciprocal(std::size_t n, int k) noexcept {
     if (n == 0U) return 0U;
     if (n > (static_cast<std::size_t>(std::numeric_limits<U>::max()) >> 1)) return 0U;  // 2^k / n < 1/2
     const auto nn = static_cast<U>(n);
@@ -152,7 +152,7 @@ template <class U> SRL_FX_ALWAYS_INLINE constexpr U reciprocal(std::size_t n, in
 
 /// |x|. Under saturate abs(lowest()) is max(); under wrap it stays lowest().
 template <class Rep, int F, class O, class R>
-SRL_FX_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> abs(fixed<Rep, F, O, R> x) noexcept {
+SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> abs(fixed<Rep, F, O, R> x) noexcept {
     return x.raw() < 0 ? -x : x;
 }
 
@@ -161,7 +161,7 @@ SRL_FX_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> abs(fixed<Rep, F, O, R> x) no
 /// nearest. With n constant (the Agent's dimensions) the reciprocal folds at
 /// compile time. n == 0 does not trap: it behaves as x / 0 (saturates).
 template <class Rep, int F, class O, class R>
-SRL_FX_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> div_count(fixed<Rep, F, O, R> x, std::size_t n) noexcept {
+SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> div_count(fixed<Rep, F, O, R> x, std::size_t n) noexcept {
     using T = fixed<Rep, F, O, R>;
     using W = typename T::wide;
     using UW = std::make_unsigned_t<W>;
@@ -169,7 +169,7 @@ SRL_FX_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> div_count(fixed<Rep, F, O, R>
     if (n == 0U) return x / T{};
     constexpr int k = std::numeric_limits<Rep>::digits + 1;            // 32 for int32_t, 16 for int16_t
     const auto r = static_cast<W>(qmath::reciprocal<UW>(n, k));        // <= 2^digits
-    if constexpr (sizeof(Rep) == 4 && SRL_FX_NO_LONG_MULTIPLY) {
+    if constexpr (sizeof(Rep) == 4 && SRL_NO_LONG_MULTIPLY) {
         // no 64-bit multiply instruction: on words (r < 2^31 for n >= 3; n == 2 is r = 2^31)
         if (n != 2U) return T::from_raw(detail::fx::mul_shr_words<O, R, k>(x.raw(), static_cast<std::int32_t>(r)));
     }

@@ -18,9 +18,9 @@
 #include <limits>
 
 #include "fixed.hpp"
-#include "fixed_math.hpp"
-#include "random.hpp"
-#include "ziggurat.hpp"
+#include "math.hpp"
+#include "../random.hpp"
+#include "../ziggurat.hpp"
 
 namespace srl {
 namespace ziggurat {
@@ -63,7 +63,7 @@ SRL_NOINLINE NormalQ28 standard_normal_q28_slow(Xoshiro128ss& g, std::uint32_t i
 
 /// x = m x[i] / 2^23 in Q.28, rounded to nearest: Q.0 * Q.30 = Q.53 (< 2^55), to Q.28. The
 /// product without a 64-bit multiply instruction where the target has none (umul_wide).
-SRL_FX_ALWAYS_INLINE constexpr std::uint32_t layer_abscissa_q28(std::uint32_t m, std::uint32_t x_q30) noexcept {
+SRL_ALWAYS_INLINE constexpr std::uint32_t layer_abscissa_q28(std::uint32_t m, std::uint32_t x_q30) noexcept {
     return static_cast<std::uint32_t>(srl::detail::fx::ushr_round(srl::detail::fx::umul_wide(m, x_q30), 25));
 }
 
@@ -125,7 +125,7 @@ constexpr std::uint32_t max_x_q30() noexcept {
 /// mh Xh 2^32 + u 2^16 + (ml Xl mod 2^16) with u = ml Xh + mh Xl + floor(ml Xl / 2^16) + 2^8,
 /// and u < 2^32 for every X of the table (checked below), so floor((m X + 2^24) / 2^32) =
 /// mh Xh + floor(u / 2^16), exactly. Four 16 x 16 -> 32-bit muls.
-template <int F> SRL_FX_ALWAYS_INLINE constexpr std::uint32_t fast_deviate_digits(std::uint32_t m, std::uint32_t x) noexcept {
+template <int F> SRL_ALWAYS_INLINE constexpr std::uint32_t fast_deviate_digits(std::uint32_t m, std::uint32_t x) noexcept {
     static_assert(F <= 20, "fast_deviate_digits: 2^(52-F) must be a multiple of 2^32");
     const std::uint32_t ml = m & 0xFFFFU;
     const std::uint32_t mh = m >> 16;
@@ -192,7 +192,7 @@ SRL_NOINLINE NormalQ28 detail::standard_normal_q28_slow(Xoshiro128ss& g, std::ui
 /// floor((floor((P + 2^24) / 2^25) + 2^(27-F)) / 2^(28-F)) = floor((P + 2^24 + 2^(52-F)) / 2^(53-F))
 /// for P = m x[i] (nested floor divisions by integers), so the result is the same bits as
 /// rounding standard_normal_q28()'s value.
-template <class Fx> SRL_FX_ALWAYS_INLINE Fx standard_normal_fixed(Xoshiro128ss& g) noexcept {
+template <class Fx> SRL_ALWAYS_INLINE Fx standard_normal_fixed(Xoshiro128ss& g) noexcept {
     using Rep = typename Fx::rep;
     constexpr int F = Fx::frac_bits;
     constexpr auto max = static_cast<std::uint64_t>(std::numeric_limits<Rep>::max());
@@ -205,7 +205,7 @@ template <class Fx> SRL_FX_ALWAYS_INLINE Fx standard_normal_fixed(Xoshiro128ss& 
         const std::uint32_t xi = int_tables.x[i];
         negative = (u & 0x100U) != 0U;                // sign: bit 8
         if constexpr (F < 28) {
-            if constexpr (SRL_FX_NO_LONG_MULTIPLY && F <= 20) {
+            if constexpr (SRL_NO_LONG_MULTIPLY && F <= 20) {
                 mag = detail::fast_deviate_digits<F>(m, xi);
             } else {
                 constexpr std::uint64_t half = (std::uint64_t{1} << 24) + (std::uint64_t{1} << (52 - F));

@@ -12,34 +12,7 @@
 #include <limits>
 #include <type_traits>
 
-// Forces inlining: where a call's arguments must fold at compile time (div_count's
-// reciprocal of a constant dimension), and on every arithmetic operator and helper of
-// srl::fixed, which are a few instructions each: -Os would otherwise outline them (on a
-// Cortex-M0 the calls and the saturation helper were ~45% of a q4_12 trial).
-#if defined(__GNUC__) || defined(__clang__)
-#define SRL_FX_ALWAYS_INLINE __attribute__((always_inline)) inline
-#define SRL_FX_LIKELY(x) __builtin_expect(!!(x), 1)
-#define SRL_FX_UNLIKELY(x) __builtin_expect(!!(x), 0)
-#define SRL_FX_NOINLINE __attribute__((noinline))
-#else
-#define SRL_FX_ALWAYS_INLINE inline
-#define SRL_FX_LIKELY(x) (x)
-#define SRL_FX_UNLIKELY(x) (x)
-#define SRL_FX_NOINLINE
-#endif
-
-// SRL_FX_NO_LONG_MULTIPLY: the target has no 32 x 32 -> 64-bit multiply instruction
-// (ARMv6-M, ARMv8-M Baseline: a 64-bit product is a libgcc call, __aeabi_lmul, of ~60
-// instructions). Then srl::fixed's 32-bit products and the Gaussian sampler build the
-// 64-bit product from four 16 x 16 -> 32-bit `muls` (detail::fx::mul_wide), bit for bit the
-// same result. Define it to 0 or 1 to override the detection.
-#ifndef SRL_FX_NO_LONG_MULTIPLY
-#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
-#define SRL_FX_NO_LONG_MULTIPLY 1
-#else
-#define SRL_FX_NO_LONG_MULTIPLY 0
-#endif
-#endif
+#include "../detail/config.hpp"
 
 namespace srl {
 
@@ -63,10 +36,10 @@ template <class Rep> struct wide_of {
 template <class Rep>
 using wide_t = std::conditional_t<(sizeof(Rep) <= 2), std::int32_t, std::int64_t>;
 
-template <class I> SRL_FX_ALWAYS_INLINE constexpr I pow2(int s) noexcept { return static_cast<I>(I{1} << s); }
+template <class I> SRL_ALWAYS_INLINE constexpr I pow2(int s) noexcept { return static_cast<I>(I{1} << s); }
 
 /// floor(x / 2^s) for 0 <= s < bits(I), any x (the shifted value is never negative).
-template <class I> SRL_FX_ALWAYS_INLINE constexpr I shr_floor(I x, int s) noexcept {
+template <class I> SRL_ALWAYS_INLINE constexpr I shr_floor(I x, int s) noexcept {
     static_assert(std::is_integral_v<I> && std::is_signed_v<I>, "shr_floor: a signed integer");
 #if defined(__GNUC__) || defined(__clang__)
     // GCC and Clang define >> of a negative value as the arithmetic shift, floor(x / 2^s)
@@ -80,14 +53,14 @@ template <class I> SRL_FX_ALWAYS_INLINE constexpr I shr_floor(I x, int s) noexce
 }
 
 /// Bit s of x's two's-complement pattern (the unsigned conversion is well defined).
-template <class I> SRL_FX_ALWAYS_INLINE constexpr bool bit(I x, int s) noexcept {
+template <class I> SRL_ALWAYS_INLINE constexpr bool bit(I x, int s) noexcept {
     using U = std::make_unsigned_t<I>;
     return ((static_cast<U>(x) >> s) & U{1}) != U{0};
 }
 
 /// x / 2^s rounded by the policy, 0 <= s < bits(I). nearest: floor + bit s-1 (ties up),
 /// which cannot overflow.
-template <class Rounding, class I> SRL_FX_ALWAYS_INLINE constexpr I shr_round(I x, int s) noexcept {
+template <class Rounding, class I> SRL_ALWAYS_INLINE constexpr I shr_round(I x, int s) noexcept {
     if (s == 0) return x;
     if constexpr (std::is_same_v<Rounding, nearest>) {
         if (s == 1) {
@@ -104,7 +77,7 @@ template <class Rounding, class I> SRL_FX_ALWAYS_INLINE constexpr I shr_round(I 
 }
 
 /// Unsigned x / 2^s rounded to nearest (ties up), 0 <= s < bits(U).
-template <class U> SRL_FX_ALWAYS_INLINE constexpr U ushr_round(U x, int s) noexcept {
+template <class U> SRL_ALWAYS_INLINE constexpr U ushr_round(U x, int s) noexcept {
     static_assert(std::is_unsigned_v<U>, "ushr_round: an unsigned integer");
     if (s == 0) return x;
     if (s == 1) return static_cast<U>((x >> 1) + (x & U{1}));
@@ -127,7 +100,7 @@ template <class Rounding, class I> constexpr I div_round(I n, I d) noexcept {
 
 /// The low bits of a wide value as Rep (two's complement), without an
 /// implementation-defined out-of-range conversion.
-template <class Rep, class W> SRL_FX_ALWAYS_INLINE constexpr Rep wrap_to(W x) noexcept {
+template <class Rep, class W> SRL_ALWAYS_INLINE constexpr Rep wrap_to(W x) noexcept {
     using U = std::make_unsigned_t<Rep>;
     using UW = std::make_unsigned_t<W>;
     const U u = static_cast<U>(static_cast<UW>(x));  // modulo 2^bits: well defined
@@ -140,14 +113,14 @@ template <class Rep, class W> SRL_FX_ALWAYS_INLINE constexpr Rep wrap_to(W x) no
 
 /// Clamps a wide value into Rep. The common case, x in range, is one test: x equals its
 /// own low bits (compilers emit a sign-extension and a compare: Cortex-M0 sxth, cmp, bne).
-template <class Rep, class W> SRL_FX_ALWAYS_INLINE constexpr Rep saturate_to(W x) noexcept {
+template <class Rep, class W> SRL_ALWAYS_INLINE constexpr Rep saturate_to(W x) noexcept {
     const Rep low = wrap_to<Rep>(x);
-    if (SRL_FX_LIKELY(static_cast<W>(low) == x)) return low;  // in range: exact
+    if (SRL_LIKELY(static_cast<W>(low) == x)) return low;  // in range: exact
     return x < 0 ? std::numeric_limits<Rep>::lowest() : std::numeric_limits<Rep>::max();
 }
 
 /// Narrows a wide value into Rep by the overflow policy.
-template <class Overflow, class Rep, class W> SRL_FX_ALWAYS_INLINE constexpr Rep narrow(W x) noexcept {
+template <class Overflow, class Rep, class W> SRL_ALWAYS_INLINE constexpr Rep narrow(W x) noexcept {
     if constexpr (std::is_same_v<Overflow, saturate>) {
         return saturate_to<Rep>(x);
     } else {
@@ -161,24 +134,24 @@ template <class Overflow, class Rep, class W> SRL_FX_ALWAYS_INLINE constexpr Rep
 /// Cortex-M0 does in two words). Overflow iff the operands' signs make it possible and the
 /// wrapped result's sign differs: the saturated value then has a's sign.
 template <class Overflow>
-SRL_FX_ALWAYS_INLINE constexpr std::int32_t add32(std::int32_t a, std::int32_t b) noexcept {
+SRL_ALWAYS_INLINE constexpr std::int32_t add32(std::int32_t a, std::int32_t b) noexcept {
     const auto ua = static_cast<std::uint32_t>(a);
     const auto ub = static_cast<std::uint32_t>(b);
     const auto r = static_cast<std::uint32_t>(ua + ub);
     if constexpr (std::is_same_v<Overflow, saturate>) {
-        if (SRL_FX_UNLIKELY((((ua ^ r) & (ub ^ r)) >> 31) != 0U)) {
+        if (SRL_UNLIKELY((((ua ^ r) & (ub ^ r)) >> 31) != 0U)) {
             return a < 0 ? std::numeric_limits<std::int32_t>::lowest() : std::numeric_limits<std::int32_t>::max();
         }
     }
     return wrap_to<std::int32_t>(r);
 }
 template <class Overflow>
-SRL_FX_ALWAYS_INLINE constexpr std::int32_t sub32(std::int32_t a, std::int32_t b) noexcept {
+SRL_ALWAYS_INLINE constexpr std::int32_t sub32(std::int32_t a, std::int32_t b) noexcept {
     const auto ua = static_cast<std::uint32_t>(a);
     const auto ub = static_cast<std::uint32_t>(b);
     const auto r = static_cast<std::uint32_t>(ua - ub);
     if constexpr (std::is_same_v<Overflow, saturate>) {
-        if (SRL_FX_UNLIKELY((((ua ^ ub) & (ua ^ r)) >> 31) != 0U)) {
+        if (SRL_UNLIKELY((((ua ^ ub) & (ua ^ r)) >> 31) != 0U)) {
             return a < 0 ? std::numeric_limits<std::int32_t>::lowest() : std::numeric_limits<std::int32_t>::max();
         }
     }
@@ -186,7 +159,7 @@ SRL_FX_ALWAYS_INLINE constexpr std::int32_t sub32(std::int32_t a, std::int32_t b
 }
 
 // ------------------------------------------------------------ 64-bit products from 32-bit words
-// For targets without a 32 x 32 -> 64-bit multiply (SRL_FX_NO_LONG_MULTIPLY): the product
+// For targets without a 32 x 32 -> 64-bit multiply (SRL_NO_LONG_MULTIPLY): the product
 // from four 16 x 16 -> 32-bit products, each exact in 32 bits, and word adds with carry.
 
 /// A 64-bit two's-complement value as its two 32-bit words.
@@ -196,7 +169,7 @@ struct Words64 {
 };
 
 /// x + c * 2^16 (mod 2^64) for a signed 32-bit c: c 2^16 = floor(c / 2^16) 2^32 + (c mod 2^16) 2^16.
-SRL_FX_ALWAYS_INLINE constexpr Words64 add_shl16(Words64 x, std::int32_t c) noexcept {
+SRL_ALWAYS_INLINE constexpr Words64 add_shl16(Words64 x, std::int32_t c) noexcept {
     const std::uint32_t t = static_cast<std::uint32_t>(static_cast<std::uint32_t>(c) << 16);
     const std::uint32_t lo = static_cast<std::uint32_t>(x.lo + t);
     const std::uint32_t carry = lo < t ? 1U : 0U;
@@ -204,14 +177,14 @@ SRL_FX_ALWAYS_INLINE constexpr Words64 add_shl16(Words64 x, std::int32_t c) noex
 }
 
 /// x + c (mod 2^64) for an unsigned 32-bit c.
-SRL_FX_ALWAYS_INLINE constexpr Words64 add_words(Words64 x, std::uint32_t c) noexcept {
+SRL_ALWAYS_INLINE constexpr Words64 add_words(Words64 x, std::uint32_t c) noexcept {
     const std::uint32_t lo = static_cast<std::uint32_t>(x.lo + c);
     return Words64{static_cast<std::uint32_t>(x.hi + (lo < c ? 1U : 0U)), lo};
 }
 
 /// a b exactly (signed), as words: a = ah 2^16 + al with ah = floor(a / 2^16), al in [0, 2^16);
 /// ah bh, ah bl and al bh fit int32 (|.| <= 2^31 - 2^15), al bl fits uint32.
-SRL_FX_ALWAYS_INLINE constexpr Words64 mul_words(std::int32_t a, std::int32_t b) noexcept {
+SRL_ALWAYS_INLINE constexpr Words64 mul_words(std::int32_t a, std::int32_t b) noexcept {
     const std::uint32_t al = static_cast<std::uint32_t>(a) & 0xFFFFU;
     const std::uint32_t bl = static_cast<std::uint32_t>(b) & 0xFFFFU;
     const std::int32_t ah = shr_floor(a, 16);
@@ -222,7 +195,7 @@ SRL_FX_ALWAYS_INLINE constexpr Words64 mul_words(std::int32_t a, std::int32_t b)
 }
 
 /// a b exactly (unsigned), as words.
-SRL_FX_ALWAYS_INLINE constexpr Words64 umul_words(std::uint32_t a, std::uint32_t b) noexcept {
+SRL_ALWAYS_INLINE constexpr Words64 umul_words(std::uint32_t a, std::uint32_t b) noexcept {
     const std::uint32_t al = a & 0xFFFFU;
     const std::uint32_t bl = b & 0xFFFFU;
     const std::uint32_t ah = a >> 16;
@@ -238,9 +211,9 @@ SRL_FX_ALWAYS_INLINE constexpr Words64 umul_words(std::uint32_t a, std::uint32_t
 }
 
 /// The 64-bit product of two 32-bit values, exact, without a 64-bit multiply where the
-/// target has none (SRL_FX_NO_LONG_MULTIPLY), the native one elsewhere.
-SRL_FX_ALWAYS_INLINE constexpr std::int64_t mul_wide(std::int32_t a, std::int32_t b) noexcept {
-#if SRL_FX_NO_LONG_MULTIPLY
+/// target has none (SRL_NO_LONG_MULTIPLY), the native one elsewhere.
+SRL_ALWAYS_INLINE constexpr std::int64_t mul_wide(std::int32_t a, std::int32_t b) noexcept {
+#if SRL_NO_LONG_MULTIPLY
     const Words64 p = mul_words(a, b);
     // hi 2^32 + lo, hi as signed: no out-of-range conversion, no shift of a negative value
     return static_cast<std::int64_t>(static_cast<std::int64_t>(wrap_to<std::int32_t>(p.hi)) * 4294967296LL) +
@@ -249,8 +222,8 @@ SRL_FX_ALWAYS_INLINE constexpr std::int64_t mul_wide(std::int32_t a, std::int32_
     return static_cast<std::int64_t>(static_cast<std::int64_t>(a) * b);
 #endif
 }
-SRL_FX_ALWAYS_INLINE constexpr std::uint64_t umul_wide(std::uint32_t a, std::uint32_t b) noexcept {
-#if SRL_FX_NO_LONG_MULTIPLY
+SRL_ALWAYS_INLINE constexpr std::uint64_t umul_wide(std::uint32_t a, std::uint32_t b) noexcept {
+#if SRL_NO_LONG_MULTIPLY
     const Words64 p = umul_words(a, b);
     return static_cast<std::uint64_t>((static_cast<std::uint64_t>(p.hi) << 32) | p.lo);
 #else
@@ -262,7 +235,7 @@ SRL_FX_ALWAYS_INLINE constexpr std::uint64_t umul_wide(std::uint32_t a, std::uin
 /// by the overflow policy, on words: the same result as the 64-bit computation
 /// narrow<Overflow>(shr_round<Rounding>(a b, F)), bit for bit.
 template <class Overflow, class Rounding, int F>
-SRL_FX_ALWAYS_INLINE constexpr std::int32_t mul_shr_words(std::int32_t a, std::int32_t b) noexcept {
+SRL_ALWAYS_INLINE constexpr std::int32_t mul_shr_words(std::int32_t a, std::int32_t b) noexcept {
     static_assert(F > 0 && F <= 32, "mul_shr_words: 0 < F <= 32");
     Words64 p = mul_words(a, b);
     if constexpr (std::is_same_v<Rounding, nearest>) {
@@ -287,7 +260,7 @@ SRL_FX_ALWAYS_INLINE constexpr std::int32_t mul_shr_words(std::int32_t a, std::i
         } else {
             fits = static_cast<std::uint32_t>(p.hi + (std::uint32_t{1} << (F - 1))) < (std::uint32_t{1} << F);
         }
-        if (SRL_FX_LIKELY(fits)) return wrap_to<std::int32_t>(q);
+        if (SRL_LIKELY(fits)) return wrap_to<std::int32_t>(q);
         return h < 0 ? std::numeric_limits<std::int32_t>::lowest() : std::numeric_limits<std::int32_t>::max();
     }
     }
@@ -298,7 +271,7 @@ SRL_FX_ALWAYS_INLINE constexpr std::int32_t mul_shr_words(std::int32_t a, std::i
 /// q16_16 example 31.4 KB of flash (the budget is 32 KiB); as a call it is 24.6 KB, for ~8% more
 /// instructions per trial.
 template <class Overflow, class Rounding, int F>
-SRL_FX_NOINLINE constexpr std::int32_t mul_shr_words_call(std::int32_t a, std::int32_t b) noexcept {
+SRL_NOINLINE constexpr std::int32_t mul_shr_words_call(std::int32_t a, std::int32_t b) noexcept {
     return mul_shr_words<Overflow, Rounding, F>(a, b);
 }
 }  // namespace detail::fx
