@@ -53,6 +53,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Werror)
 endif()
 
+# ---------------------------------------------------------------- host/target I/O
+# Project-internal (not installed): the CSV reader, text lines and trace loop that the
+# firmware and the host's srl_trace share, so both parse and print with the same code.
+add_library(srl_io INTERFACE)
+target_include_directories(srl_io INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
+target_link_libraries(srl_io INTERFACE srl::srl)
+
 if(SRL_BUILD_HOST OR SRL_BUILD_TESTS OR SRL_BUILD_BENCH OR SRL_BUILD_FUZZ)
   add_subdirectory(host)
 endif()

@@ -30,7 +30,8 @@ add_library(srl_fw_runtime OBJECT
   runtime/semihost.cpp
   runtime/console.cpp
   runtime/libc.cpp)
-target_include_directories(srl_fw_runtime PUBLIC runtime/include common/include)
+target_include_directories(srl_fw_runtime PUBLIC runtime/include)
+target_link_libraries(srl_fw_runtime PUBLIC srl_io)
 target_compile_features(srl_fw_runtime PUBLIC cxx_std_17)
 # -Wdouble-promotion: the FPUs are single precision (M4F) or the CPU has none (M0, M3), so an
 # unintended float -> double promotion costs a soft-float call: make it an error.

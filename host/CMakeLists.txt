@@ -17,7 +17,7 @@ if(SRL_BUILD_HOST)
 endif()
 
 # srl_trace: the host half of the firmware's host-vs-target parity test (firmware/app). It
-# shares the parser and trace loop of the firmware (firmware/common/include). Each scalar
+# shares the parser and trace loop of the firmware (io/include/srl_io). Each scalar
 # name/C++ type pair and each <in>x<hidden>x<out> shape listed here is compiled in.
 if(SRL_BUILD_HOST)
   set(SRL_TRACE_SCALARS "float=float;double=double;q16_16=srl::q16_16;q4_12=srl::q4_12" CACHE STRING
@@ -39,9 +39,8 @@ if(SRL_BUILD_HOST)
   endforeach()
   # Not part of "all": only the firmware parity tests need it (host/scripts/test-all.sh builds it).
   add_executable(srl_trace EXCLUDE_FROM_ALL tools/trace_main.cpp)
-  target_include_directories(srl_trace PRIVATE ${PROJECT_SOURCE_DIR}/firmware/common/include)
   target_compile_definitions(srl_trace PRIVATE "SRL_TRACE_SCALARS=${_scalars}" "SRL_TRACE_SHAPES=${_shapes}")
   # No fused multiply-add: the same float operations as the firmware (toolchains/ use the same flag).
   target_compile_options(srl_trace PRIVATE -ffp-contract=off)
-  target_link_libraries(srl_trace PRIVATE srl::srl CLI11::CLI11 srl_warnings)
+  target_link_libraries(srl_trace PRIVATE srl::srl srl_io CLI11::CLI11 srl_warnings)
 endif()

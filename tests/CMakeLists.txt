@@ -74,7 +74,7 @@ if(TARGET srl_cli)
   set_tests_properties(replicate:smoke PROPERTIES LABELS replicate TIMEOUT 900)
 endif()
 
-# host/scripts/report.py: Quade test and post-hoc against published values, t-tests against
+# host/experiment/report.py: Quade test and post-hoc against published values, t-tests against
 # scipy, and the report end to end on a synthetic folder (Debian's python3 with numpy/scipy/matplotlib).
 add_test(NAME report:quade_and_ttest COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.py)
 set_tests_properties(report:quade_and_ttest PROPERTIES LABELS report TIMEOUT 300)

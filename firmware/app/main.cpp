@@ -1,5 +1,5 @@
 // The example application: one learner, chosen at build time, runs over a data set read
-// from the host through semihosting, and prints the reward trace (srl_fw/trace.hpp) on
+// from the host through semihosting, and prints the reward trace (srl_io/trace.hpp) on
 // standard output. Diagnostics (RAM use, errors) go to standard error.
 //
 // Usage under QEMU:  -kernel srl_app.elf -append "[DATA.csv] [seed=N] [trials=N]"
@@ -19,10 +19,10 @@
 #include <srl/srl.hpp>
 
 #include "srl_fw/console.hpp"
-#include "srl_fw/csv.hpp"
+#include "srl_io/csv.hpp"
 #include "srl_fw/runtime.hpp"
-#include "srl_fw/text.hpp"
-#include "srl_fw/trace.hpp"
+#include "srl_io/text.hpp"
+#include "srl_io/trace.hpp"
 
 #define SRL_FW_STRINGIFY2(x) #x
 #define SRL_FW_STRINGIFY(x) SRL_FW_STRINGIFY2(x)
@@ -67,7 +67,7 @@ bool parse_u64(const char* s, std::uint64_t& out) {
 }
 
 void fail(const char* what, const char* detail) {
-    srl_fw::Line line;
+    srl_io::Line line;
     line.str("srl_app: error: ").str(what).str(detail).put('\n');
     srl_fw::eprint(line);
 }
@@ -115,11 +115,11 @@ int main() {
 
     const srl::Params<Scalar> params{};
     Learner* agent = ::new (static_cast<void*>(agent_storage)) Learner(params, seed);
-    srl_fw::CsvReader<srl_fw::InputFile> csv(data);
-    const srl_fw::TraceResult result = srl_fw::run_trace(*agent, learner_name, seed, csv, out, trials);
+    srl_io::CsvReader<srl_fw::InputFile> csv(data);
+    const srl_io::TraceResult result = srl_io::run_trace(*agent, learner_name, seed, csv, out, trials);
     out.close();
 
-    srl_fw::Line line;
+    srl_io::Line line;
     line.str("srl_app: ")
         .str(learner_name)
         .put('<')
@@ -147,7 +147,7 @@ int main() {
     if (result.data_error) {
         line.clear();
         line.str("srl_app: error: ");
-        srl_fw::format_data_error(line, data_path, result.error);
+        srl_io::format_data_error(line, data_path, result.error);
         line.put('\n');
         srl_fw::eprint(line);
         return 1;

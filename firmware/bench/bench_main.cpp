@@ -33,7 +33,7 @@
 #include "cycle_timer.hpp"
 #include "srl_fw/console.hpp"
 #include "srl_fw/runtime.hpp"
-#include "srl_fw/text.hpp"
+#include "srl_io/text.hpp"
 
 #define SRL_FW_STRINGIFY2(x) #x
 #define SRL_FW_STRINGIFY(x) SRL_FW_STRINGIFY2(x)
@@ -116,7 +116,7 @@ __attribute__((noinline)) TrialCount run_acts(Learner& agent, std::uint32_t pass
 }
 
 template <class T> __attribute__((always_inline)) inline void keep(const T& value) {
-    const auto bits = static_cast<std::uint32_t>(srl_fw::raw_bits(value));
+    const auto bits = static_cast<std::uint32_t>(srl_io::raw_bits(value));
     asm volatile("" : : "r"(bits));
 }
 
@@ -185,7 +185,7 @@ bool parse_u32(const char* s, std::uint32_t& out) {
     return true;
 }
 
-void emit(srl_fw::OutputFile& out, srl_fw::Line& line) {
+void emit(srl_fw::OutputFile& out, srl_io::Line& line) {
     line.put('\n');
     out.write(line);
     line.clear();
@@ -205,7 +205,7 @@ int main() {
                             (starts_with(a, "normals=") && parse_u32(a + 8, normals)) ||
                             (starts_with(a, "seed=") && parse_u32(a + 5, seed));
             if (!ok) {
-                srl_fw::Line line;
+                srl_io::Line line;
                 line.str("fw_bench: error: bad argument (usage: [trials=N] [normals=N] [seed=N]): ").str(a).put('\n');
                 srl_fw::eprint(line);
                 return 2;
@@ -213,7 +213,7 @@ int main() {
         }
     }
     if (trials == 0U || trials % data_rows != 0U || normals == 0U) {
-        srl_fw::Line line;
+        srl_io::Line line;
         line.str("fw_bench: error: trials= must be a positive multiple of ").dec(data_rows).str(", normals= positive\n");
         srl_fw::eprint(line);
         return 2;
@@ -224,7 +224,7 @@ int main() {
         return 2;
     }
 
-    srl_fw::Line line;
+    srl_io::Line line;
     line.str("fw_bench 1 learner=").str(learner_name).str(" scalar=").str(tr::name).str(" shape=")
         .dec(SRL_FW_IN).put('x').dec(SRL_FW_HIDDEN).put('x').dec(SRL_FW_OUT);
     emit(out, line);

@@ -10,9 +10,9 @@
 
 #include "srl/srl.hpp"
 #include "srl_fw/console.hpp"
-#include "srl_fw/csv.hpp"
+#include "srl_io/csv.hpp"
 #include "srl_fw/runtime.hpp"
-#include "srl_fw/text.hpp"
+#include "srl_io/text.hpp"
 
 namespace {
 
@@ -20,7 +20,7 @@ srl_fw::OutputFile out;
 int failures = 0;
 
 void check(bool passed, const char* name) {
-    srl_fw::Line line;
+    srl_io::Line line;
     line.str(passed ? "ok   " : "FAIL ").str(name).put('\n');
     out.write(line);
     if (!passed) {
@@ -29,7 +29,7 @@ void check(bool passed, const char* name) {
 }
 
 template <std::size_t N>
-bool same(const srl_fw::BasicLine<N>& line, const char* expected) {
+bool same(const srl_io::BasicLine<N>& line, const char* expected) {
     const char* s = line.c_str();
     while (*s != '\0' && *s == *expected) {
         ++s;
@@ -76,7 +76,7 @@ void test_runtime() {
 }
 
 void test_text() {
-    srl_fw::Line l;
+    srl_io::Line l;
     check(same(l.dec(0), "0"), "text: dec 0");
     l.clear();
     check(same(l.dec(18446744073709551615ULL), "18446744073709551615"), "text: dec 2^64-1");
@@ -88,52 +88,52 @@ void test_text() {
     check(same(l.hex(0xDEADBEEFU, 8), "deadbeef"), "text: hex 8 digits");
     l.clear();
     check(same(l.hex(0x1U, 4), "0001"), "text: hex zero padding");
-    srl_fw::BasicLine<4> small;
+    srl_io::BasicLine<4> small;
     small.str("abcdef");
     check(same(small, "abc") && small.overflowed(), "text: overflow truncates and is flagged");
     // IEEE-754 single: 1 = 0x3f800000, -2.5 = 0xc0200000, 0.1 rounds to 0x3dcccccd.
-    check(srl_fw::raw_bits(1.0f) == 0x3f800000U, "bits: 1.0f");
-    check(srl_fw::raw_bits(-2.5f) == 0xc0200000U, "bits: -2.5f");
-    check(srl_fw::raw_bits(static_cast<float>(f_one_tenth)) == 0x3dcccccdU, "bits: 0.1f");
-    check(srl_fw::raw_bits(static_cast<double>(d_one)) == 0x3ff0000000000000ULL, "bits: 1.0 (double)");
+    check(srl_io::raw_bits(1.0f) == 0x3f800000U, "bits: 1.0f");
+    check(srl_io::raw_bits(-2.5f) == 0xc0200000U, "bits: -2.5f");
+    check(srl_io::raw_bits(static_cast<float>(f_one_tenth)) == 0x3dcccccdU, "bits: 0.1f");
+    check(srl_io::raw_bits(static_cast<double>(d_one)) == 0x3ff0000000000000ULL, "bits: 1.0 (double)");
     // 0.1f + 0.2f = 0x3e99999a (rounded to nearest even); 1/3 = 0x3eaaaaab; 1.0/10.0 = 0x3fb999999999999a.
-    check(srl_fw::raw_bits(static_cast<float>(f_one_tenth + f_two_tenths)) == 0x3e99999aU, "float: 0.1f + 0.2f");
-    check(srl_fw::raw_bits(static_cast<float>(f_one / f_three)) == 0x3eaaaaabU, "float: 1.0f / 3.0f");
-    check(srl_fw::raw_bits(static_cast<double>(d_one / d_ten)) == 0x3fb999999999999aULL, "double: 1.0 / 10.0");
+    check(srl_io::raw_bits(static_cast<float>(f_one_tenth + f_two_tenths)) == 0x3e99999aU, "float: 0.1f + 0.2f");
+    check(srl_io::raw_bits(static_cast<float>(f_one / f_three)) == 0x3eaaaaabU, "float: 1.0f / 3.0f");
+    check(srl_io::raw_bits(static_cast<double>(d_one / d_ten)) == 0x3fb999999999999aULL, "double: 1.0 / 10.0");
 }
 
 void test_csv() {
     StringSource good{"# comment\nx1,x2,t1\n0.5, 0.25 ,1\r\n\n-1.5e-1,2E2,.125\n1e-3,0.1,00007\n"};
-    srl_fw::CsvReader<StringSource> csv(good);
+    srl_io::CsvReader<StringSource> csv(good);
     std::array<double, 3> row{};
-    bool ok = csv.read_row(row) == srl_fw::CsvResult::row;
-    check(ok && srl_fw::raw_bits(row[0]) == 0x3fe0000000000000ULL && srl_fw::raw_bits(row[1]) == 0x3fd0000000000000ULL &&
-              srl_fw::raw_bits(row[2]) == 0x3ff0000000000000ULL,
+    bool ok = csv.read_row(row) == srl_io::CsvResult::row;
+    check(ok && srl_io::raw_bits(row[0]) == 0x3fe0000000000000ULL && srl_io::raw_bits(row[1]) == 0x3fd0000000000000ULL &&
+              srl_io::raw_bits(row[2]) == 0x3ff0000000000000ULL,
           "csv: header and comment skipped, 0.5 0.25 1");
-    ok = csv.read_row(row) == srl_fw::CsvResult::row;
+    ok = csv.read_row(row) == srl_io::CsvResult::row;
     // -0.15 = 0xbfc3333333333333, 200 = 0x4069000000000000, 0.125 = 0x3fc0000000000000
-    check(ok && srl_fw::raw_bits(row[0]) == 0xbfc3333333333333ULL && srl_fw::raw_bits(row[1]) == 0x4069000000000000ULL &&
-              srl_fw::raw_bits(row[2]) == 0x3fc0000000000000ULL,
+    check(ok && srl_io::raw_bits(row[0]) == 0xbfc3333333333333ULL && srl_io::raw_bits(row[1]) == 0x4069000000000000ULL &&
+              srl_io::raw_bits(row[2]) == 0x3fc0000000000000ULL,
           "csv: blank line skipped, -1.5e-1 2E2 .125");
-    ok = csv.read_row(row) == srl_fw::CsvResult::row;
+    ok = csv.read_row(row) == srl_io::CsvResult::row;
     // 0.001 = 0x3f50624dd2f1a9fc, 0.1 = 0x3fb999999999999a, 7 = 0x401c000000000000
-    check(ok && srl_fw::raw_bits(row[0]) == 0x3f50624dd2f1a9fcULL && srl_fw::raw_bits(row[1]) == 0x3fb999999999999aULL &&
-              srl_fw::raw_bits(row[2]) == 0x401c000000000000ULL,
+    check(ok && srl_io::raw_bits(row[0]) == 0x3f50624dd2f1a9fcULL && srl_io::raw_bits(row[1]) == 0x3fb999999999999aULL &&
+              srl_io::raw_bits(row[2]) == 0x401c000000000000ULL,
           "csv: 1e-3 0.1 00007");
-    check(csv.read_row(row) == srl_fw::CsvResult::end, "csv: end of input");
+    check(csv.read_row(row) == srl_io::CsvResult::end, "csv: end of input");
 
     StringSource bad{"0.5,0.5,0.5\n0.5,x,0.5\n"};
-    srl_fw::CsvReader<StringSource> csv_bad(bad);
-    ok = csv_bad.read_row(row) == srl_fw::CsvResult::row && csv_bad.read_row(row) == srl_fw::CsvResult::error;
+    srl_io::CsvReader<StringSource> csv_bad(bad);
+    ok = csv_bad.read_row(row) == srl_io::CsvResult::row && csv_bad.read_row(row) == srl_io::CsvResult::error;
     check(ok && csv_bad.error().line == 2 && csv_bad.error().column == 5, "csv: bad number reported at line 2 column 5");
 
     StringSource short_row{"0.5,0.5\n"};
-    srl_fw::CsvReader<StringSource> csv_short(short_row);
-    check(csv_short.read_row(row) == srl_fw::CsvResult::error && csv_short.error().line == 1, "csv: too few fields is an error");
+    srl_io::CsvReader<StringSource> csv_short(short_row);
+    check(csv_short.read_row(row) == srl_io::CsvResult::error && csv_short.error().line == 1, "csv: too few fields is an error");
 
     StringSource long_row{"1,2,3,4\n"};
-    srl_fw::CsvReader<StringSource> csv_long(long_row);
-    check(csv_long.read_row(row) == srl_fw::CsvResult::error && csv_long.error().column == 7, "csv: too many fields is an error");
+    srl_io::CsvReader<StringSource> csv_long(long_row);
+    check(csv_long.read_row(row) == srl_io::CsvResult::error && csv_long.error().column == 7, "csv: too many fields is an error");
 }
 
 void test_file(const char* path) {
@@ -145,7 +145,7 @@ void test_file(const char* path) {
     // The file holds "srl semihosting read test\nline 2: 0123456789\n": 26 + 19 = 45 bytes.
     std::size_t count = 0;
     std::uint32_t sum = 0;
-    srl_fw::Line first;
+    srl_io::Line first;
     for (int c = file.get(); c >= 0; c = file.get()) {
         if (count < 25) {
             first.put(static_cast<char>(c));
@@ -220,11 +220,11 @@ int main() {
     test_csv();
     test_file(cmd.arg(1));
     test_core();
-    srl_fw::Line summary;
+    srl_io::Line summary;
     summary.str("selftest: ").dec(static_cast<std::uint64_t>(failures)).str(" failures\n");
     out.write(summary);
     out.close();
-    srl_fw::Line ram;
+    srl_io::Line ram;
     ram.str("selftest: static RAM ").dec(srl_fw::static_ram_bytes()).str(" B, stack peak ").dec(srl_fw::stack_peak_bytes()).str(" B\n");
     srl_fw::eprint(ram);
     return failures;

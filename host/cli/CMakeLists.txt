@@ -23,5 +23,5 @@ foreach(_srl_git_file "${_srl_git_dir}/HEAD" "${_srl_git_dir}/${_srl_git_ref}" "
 endforeach()
 target_compile_definitions(srl_cli PRIVATE SRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SRL_GIT_REVISION="${SRL_GIT_REVISION}")
-install(FILES ${PROJECT_SOURCE_DIR}/host/scripts/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/srl OPTIONAL)
+install(FILES ${PROJECT_SOURCE_DIR}/host/experiment/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/srl OPTIONAL)
 install(TARGETS srl_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -124,7 +124,7 @@ private:
 
 fs::path report_script() {
     if (const char* env = std::getenv("SRL_REPORT_SCRIPT")) return env;
-    const fs::path in_source = fs::path(SRL_SOURCE_DIR) / "host" / "scripts" / "report.py";
+    const fs::path in_source = fs::path(SRL_SOURCE_DIR) / "host" / "experiment" / "report.py";
     std::error_code ec;
     if (!std::string(SRL_SOURCE_DIR).empty() && fs::exists(in_source, ec)) return in_source;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);

@@ -1,6 +1,6 @@
 // srl_trace: the host half of the firmware parity test. Runs one learner over a data-set CSV
 // and prints the reward trace in exactly the format of the firmware app (firmware/app),
-// using the same parser and loop (firmware/common/include/srl_fw/{csv,text,trace}.hpp), so
+// using the same parser and loop (io/include/srl_io/{csv,text,trace}.hpp), so
 // the two outputs can be compared byte for byte.
 //
 //   srl_trace --learner SSRL --scalar float --shape 6x7x6 --seed 1 --data FILE [--trials N]
@@ -10,9 +10,9 @@
 // data set ran; 1 the data set is malformed; 2 bad usage or a file that cannot be opened.
 #include <srl/srl.hpp>
 
-#include "srl_fw/csv.hpp"
-#include "srl_fw/text.hpp"
-#include "srl_fw/trace.hpp"
+#include "srl_io/csv.hpp"
+#include "srl_io/text.hpp"
+#include "srl_io/trace.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -39,7 +39,7 @@ struct Options {
     std::string data;
 };
 
-// A byte source over a stdio file, for srl_fw::CsvReader.
+// A byte source over a stdio file, for srl_io::CsvReader.
 class FileSource {
    public:
     explicit FileSource(std::FILE* f) : f_(f) {}
@@ -49,10 +49,10 @@ class FileSource {
     std::FILE* f_;
 };
 
-// A line sink to standard output, for srl_fw::run_trace.
+// A line sink to standard output, for srl_io::run_trace.
 struct StdoutSink {
     bool ok = true;
-    void write(const srl_fw::Line& line) {
+    void write(const srl_io::Line& line) {
         if (std::fwrite(line.c_str(), 1, line.size(), stdout) != line.size()) {
             ok = false;
         }
@@ -71,18 +71,18 @@ int run(const char* learner_name, const Options& o) {
         return 2;
     }
     FileSource source(file.get());
-    srl_fw::CsvReader<FileSource> csv(source);
+    srl_io::CsvReader<FileSource> csv(source);
     StdoutSink sink;
     const srl::Params<typename Learner::scalar_type> params{};
     auto agent = std::make_unique<Learner>(params, o.seed);
-    const srl_fw::TraceResult result = srl_fw::run_trace(*agent, learner_name, o.seed, csv, sink, o.trials);
+    const srl_io::TraceResult result = srl_io::run_trace(*agent, learner_name, o.seed, csv, sink, o.trials);
     if (std::fflush(stdout) != 0 || !sink.ok) {
         std::fprintf(stderr, "srl_trace: error: writing the trace failed\n");
         return 2;
     }
     if (result.data_error) {
-        srl_fw::Line line;
-        srl_fw::format_data_error(line, o.data.c_str(), result.error);
+        srl_io::Line line;
+        srl_io::format_data_error(line, o.data.c_str(), result.error);
         std::fprintf(stderr, "srl_trace: error: %s\n", line.c_str());
         return 1;
     }

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Self-checking tests of host/scripts/report.py (run by CTest as report:quade_and_ttest).
+"""Self-checking tests of host/experiment/report.py (run by CTest as report:quade_and_ttest).
 
 Run: /usr/bin/python3 tests/report/test_report.py     (prints 'N passed, M failed'; exit 1 on failure)
 
@@ -32,7 +32,7 @@ import numpy as np
 from scipy import stats
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "host", "scripts", "report.py"))
+SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "host", "experiment", "report.py"))
 sys.path.insert(0, os.path.dirname(SCRIPT))
 sys.dont_write_bytecode = True  # leave no __pycache__ in the source tree
 import report  # noqa: E402

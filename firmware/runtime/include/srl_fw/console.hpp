@@ -9,13 +9,13 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "srl_fw/text.hpp"
+#include "srl_io/text.hpp"
 
 namespace srl_fw {
 
 // Diagnostics to the debug console (QEMU's standard error).
 void eprint(const char* text);
-inline void eprint(const Line& line) { eprint(line.c_str()); }
+inline void eprint(const srl_io::Line& line) { eprint(line.c_str()); }
 
 // A buffered byte source for CsvReader: `int get()` returns the next byte or -1.
 class InputFile {
@@ -54,7 +54,7 @@ class OutputFile {
     bool open_stdout();
     bool open(const char* path);  // create or truncate
     void write(const char* data, std::size_t size);
-    void write(const Line& line) { write(line.c_str(), line.size()); }
+    void write(const srl_io::Line& line) { write(line.c_str(), line.size()); }
     void flush();
     void close();
     bool ok() const { return !failed_; }  // opened, and every write so far succeeded

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Statistics and figures for an `srl replicate` output folder.
 
-Usage: /usr/bin/python3 host/scripts/report.py DIR [--no-figures] [--only-stats]
+Usage: /usr/bin/python3 host/experiment/report.py DIR [--no-figures] [--only-stats]
 
 Reads DIR/manifest.json (runs, trials, scalar, seed: at the top level or under "config"),
 DIR/runs.csv and (unless --only-stats) DIR/curves.csv, and writes

@@ -18,7 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace srl_fw {
+namespace srl_io {
 
 enum class CsvResult : std::uint8_t { row, end, error };
 
@@ -250,4 +250,4 @@ class CsvReader {
     CsvError error_{};
 };
 
-}  // namespace srl_fw
+}  // namespace srl_io

@@ -12,7 +12,7 @@
 #include <cstring>
 #include <type_traits>
 
-namespace srl_fw {
+namespace srl_io {
 
 // A line of text built in place: put/str/dec/hex append, keeping a terminating NUL.
 // Text beyond the capacity is dropped and overflowed() turns true.
@@ -115,4 +115,4 @@ constexpr unsigned raw_hex_digits() {
     return static_cast<unsigned>(2U * sizeof(T));
 }
 
-}  // namespace srl_fw
+}  // namespace srl_io

@@ -22,10 +22,10 @@
 #include <srl/fixed.hpp>  // the fixed-point scalar types (srl::q16_16, srl::q4_12)
 #endif
 
-#include "srl_fw/csv.hpp"
-#include "srl_fw/text.hpp"
+#include "srl_io/csv.hpp"
+#include "srl_io/text.hpp"
 
-namespace srl_fw {
+namespace srl_io {
 
 inline constexpr unsigned trace_format_version = 1;
 
@@ -128,4 +128,4 @@ inline void format_data_error(Line& line, const char* source_name, const CsvErro
     line.str(source_name).str(": line ").dec(error.line).str(", column ").dec(error.column).str(": ").str(error.what);
 }
 
-}  // namespace srl_fw
+}  // namespace srl_io
