@@ -250,16 +250,16 @@ TEST_CASE("fixed: scalar_traits names and constants", "[fixed]") {
                       "q12_20_wrap_trunc") == 0);
     using tr = srl::scalar_traits<q16_16>;
     CHECK_FALSE(tr::has_non_finite);
-    CHECK(tr::one() == q16_16(1.0));
-    CHECK(tr::zero() == q16_16(0.0));
+    CHECK(tr::from_double(1.0) == q16_16(1));
+    CHECK(q16_16{} == q16_16(0.0));
     CHECK(tr::to_double(tr::from_double(0.6745)) == std::round(0.6745 * 65536.0) / 65536.0);
-    CHECK(tr::from_ratio(1, 3).raw() == 21845);
-    CHECK(tr::from_ratio(-2, 3).raw() == -43691);  // -43690.67 -> nearest
-    CHECK(tr::from_ratio(1, -4) == q16_16(-0.25));
-    CHECK(tr::from_ratio(5, 0) == std::numeric_limits<q16_16>::max());
-    CHECK(tr::from_ratio(-5, 0) == std::numeric_limits<q16_16>::lowest());
-    CHECK(tr::from_ratio(std::numeric_limits<std::int32_t>::max(), 1) == std::numeric_limits<q16_16>::max());
-    CHECK(tr::div(q16_16(1.0), q16_16(0.0)) == std::numeric_limits<q16_16>::max());
+    CHECK(srl::fx::from_ratio<q16_16>(1, 3).raw() == 21845);
+    CHECK(srl::fx::from_ratio<q16_16>(-2, 3).raw() == -43691);  // -43690.67 -> nearest
+    CHECK(srl::fx::from_ratio<q16_16>(1, -4) == q16_16(-0.25));
+    CHECK(srl::fx::from_ratio<q16_16>(5, 0) == std::numeric_limits<q16_16>::max());
+    CHECK(srl::fx::from_ratio<q16_16>(-5, 0) == std::numeric_limits<q16_16>::lowest());
+    CHECK(srl::fx::from_ratio<q16_16>(std::numeric_limits<std::int32_t>::max(), 1) == std::numeric_limits<q16_16>::max());
+    CHECK(q16_16(1.0) / q16_16(0.0) == std::numeric_limits<q16_16>::max());
     CHECK(tr::is_finite(std::numeric_limits<q16_16>::max()));
 }
 

@@ -5,7 +5,7 @@
 //  - many trials: mean reward tracks double's;
 //  - saturation keeps a wildly driven learner valid.
 // Bounds (docs/FIXED_POINT.md, "Step-level parity"): u = one ulp of the format, u_w one ulp
-// of the output weights' format (scalar_traits<F>::weight: q4_12 keeps w in q5_11, u_w = 2u);
+// of the output weights' format (fx::layout<F>::weight: q4_12 keeps w in q5_11, u_w = 2u);
 //   |do| <= 3u, |dv| <= 4u, |dw| <= 4u_w, |dr_hat| <= 2u;
 //   |dsigma| <= 4u * a, |deps'| <= 4u * a * (1 + |z|), with a = 1 for S*RL and, for REINFORCE
 //   (whose (eps^2 - sigma^2) / sigma amplifies the rounding of the squares by 1/sigma),
@@ -34,7 +34,7 @@ using srl::Rule;
 template <class T> T cv(double x) { return srl::scalar_traits<T>::from_double(x); }
 template <class T> double dd(T x) { return srl::scalar_traits<T>::to_double(x); }
 template <class F> double ulp() { return std::ldexp(1.0, -F::frac_bits); }
-template <class F> using weight_of = typename srl::scalar_traits<F>::weight;
+template <class F> using weight_of = typename srl::fx::layout<F>::weight;
 
 double uniform(srl::Xoshiro128ss& g) { return static_cast<double>(g.next() >> 8) / 16777216.0; }
 

@@ -1,8 +1,9 @@
 // Integer-only math and the integer Gaussian sampler, against the host's libm in
 // double (the independent truth): exhaustive sweeps for 16-bit formats, every value
 // of the non-saturated range for q16_16's logistic, dense sweeps elsewhere. The
-// bounds checked here are the ones published in fixed_math.hpp and docs/FIXED_POINT.md.
+// bounds checked here come from the one published table, srl/fixed/bounds.hpp.
 #include <srl/fixed.hpp>
+#include <srl/fixed/bounds.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -21,11 +22,31 @@ using srl::q4_12;
 template <class T> double ulp() { return std::ldexp(1.0, -T::frac_bits); }
 template <class T> T raw(std::int64_t r) { return T::from_raw(static_cast<typename T::rep>(r)); }
 double logistic_ref(double z) { return 1.0 / (1.0 + std::exp(-z)); }
+/// The published bound of f for T, in absolute terms.
+template <class T> double bound_of(srl::fx::Bounded f) { return srl::fx::error_bound<T>(f).value(T::frac_bits); }
 
 }  // namespace
 
+TEST_CASE("fixed math: the published bounds, by hand", "[fixed][math]") {
+    // logistic: 0.5 ulp + 2^-17; for q16_16 that is 2^-17 + 2^-17 = 2^-16, one ulp
+    CHECK(bound_of<q16_16>(srl::fx::Bounded::logistic) == std::ldexp(1.0, -16));
+    CHECK(bound_of<q4_12>(srl::fx::Bounded::logistic) == std::ldexp(1.0, -13) + std::ldexp(1.0, -17));
+    // the 16-bit sums: 0.75 ulp + 2^-(F + 4), strict; q16_16's: 1.25 ulp
+    CHECK(bound_of<q4_12>(srl::fx::Bounded::hidden_net) == 0.75 / 4096 + 1.0 / 65536);
+    CHECK(srl::fx::error_bound<q4_12>(srl::fx::Bounded::hidden_net).strict);
+    CHECK(bound_of<q16_16>(srl::fx::Bounded::output_net) == 1.25 / 65536);
+    // eq. 4: 1 ulp + |eta_delta| (|eps| + 1) / 2 ulp
+    CHECK(srl::fx::error_bound<q4_12>(srl::fx::Bounded::reinforce_sigma).value(12, -0.5, 3.0) == (1.0 + 0.5 * 4.0 / 2.0) / 4096);
+    // the kernels count in their own units
+    CHECK(bound_of<q4_12>(srl::fx::Bounded::kernel_exp_neg_q31) == 6.0 * std::ldexp(1.0, -31));
+    CHECK(bound_of<q16_16>(srl::fx::Bounded::kernel_normal_q28) == std::ldexp(1.0, -26));
+    CHECK(srl::fx::error_bound<q4_12>(srl::fx::Bounded::abs).holds(0.0, 12));
+    CHECK_FALSE(srl::fx::error_bound<q4_12>(srl::fx::Bounded::abs).holds(1e-9, 12));
+    CHECK_FALSE(srl::fx::error_bound<q4_12>(srl::fx::Bounded::uniform01).holds(1.0 / 4096, 12));  // strict
+}
+
 TEST_CASE("fixed math: logistic, q4_12, every input: |error| <= 0.5 ulp + 2^-17, monotone", "[fixed][math]") {
-    const double bound = 0.5 * ulp<q4_12>() + std::ldexp(1.0, -17);
+    const double bound = bound_of<q4_12>(srl::fx::Bounded::logistic);
     double worst = 0.0;
     std::int32_t previous = -1;
     for (std::int64_t r = -32768; r <= 32767; ++r) {
@@ -42,7 +63,7 @@ TEST_CASE("fixed math: logistic, q4_12, every input: |error| <= 0.5 ulp + 2^-17,
 
 TEST_CASE("fixed math: logistic, q16_16: |error| <= 2^-16 (every input in [-12.1, 12.1], sampled beyond)",
           "[fixed][math]") {
-    const double bound = std::ldexp(1.0, -16);
+    const double bound = bound_of<q16_16>(srl::fx::Bounded::logistic);
     double worst = 0.0;
     double where = 0.0;
     const std::int64_t edge = (std::int64_t{12} << 16) + 6554;  // 12.1
@@ -82,8 +103,8 @@ TEST_CASE("fixed math: logistic of other formats stays within 0.5 ulp + 2^-17", 
         w24 = std::max(w24, std::fabs(static_cast<double>(srl::logistic(a)) - logistic_ref(static_cast<double>(a))));
         w20 = std::max(w20, std::fabs(static_cast<double>(srl::logistic(b)) - logistic_ref(static_cast<double>(b))));
     }
-    CHECK(w24 <= 0.5 * ulp<q8_24>() + std::ldexp(1.0, -17));
-    CHECK(w20 <= 0.5 * ulp<q12_20_t>() + std::ldexp(1.0, -17));
+    CHECK(w24 <= bound_of<q8_24>(srl::fx::Bounded::logistic));
+    CHECK(w20 <= bound_of<q12_20_t>(srl::fx::Bounded::logistic));
 }
 
 TEST_CASE("fixed math: div_count, |error| < 0.75 ulp (q4_12 every input, q16_16 dense)", "[fixed][math]") {
@@ -97,7 +118,7 @@ TEST_CASE("fixed math: div_count, |error| < 0.75 ulp (q4_12 every input, q16_16 
         }
     }
     INFO("q4_12 max error " << worst << " ulp");
-    CHECK(worst < 0.75);
+    CHECK(srl::fx::error_bound<q4_12>(srl::fx::Bounded::div_count).holds(worst * ulp<q4_12>(), 12));
     worst = 0.0;
     for (std::size_t n : {2U, 3U, 4U, 5U, 7U, 8U, 20U, 21U, 100U, 1000U, 65535U}) {
         for (std::int64_t r = std::numeric_limits<std::int32_t>::lowest();
@@ -109,7 +130,7 @@ TEST_CASE("fixed math: div_count, |error| < 0.75 ulp (q4_12 every input, q16_16 
         }
     }
     INFO("q16_16 max error " << worst << " ulp");
-    CHECK(worst < 0.75);
+    CHECK(srl::fx::error_bound<q16_16>(srl::fx::Bounded::div_count).holds(worst * ulp<q16_16>(), 16));
     CHECK(srl::div_count(q16_16(3.0), 0) == std::numeric_limits<q16_16>::max());  // never traps
     CHECK(srl::div_count(std::numeric_limits<q16_16>::lowest(), 1) == std::numeric_limits<q16_16>::lowest());
 }
@@ -121,7 +142,7 @@ TEST_CASE("fixed math: exp_neg_q31 within 6 units of 2^-31 on [0, 16)", "[fixed]
         worst = std::max(worst, std::fabs(static_cast<double>(srl::qmath::exp_neg_q31(static_cast<std::uint32_t>(t))) - ref));
     }
     INFO("max error " << worst << " units");
-    CHECK(worst <= 6.0);
+    CHECK(worst <= srl::fx::error_bound<q16_16>(srl::fx::Bounded::kernel_exp_neg_q31).ulps);
     CHECK(srl::qmath::exp_neg_q31(0U) == 2147483648U);
 }
 
@@ -132,7 +153,7 @@ TEST_CASE("fixed math: neg_log_q28 within 1 unit of 2^-28 on every u in [1, 2^24
         worst = std::max(worst, std::fabs(static_cast<double>(srl::qmath::neg_log_q28(u)) - ref));
     }
     INFO("max error " << worst << " units");
-    CHECK(worst <= 1.0);
+    CHECK(worst <= srl::fx::error_bound<q16_16>(srl::fx::Bounded::kernel_neg_log_q28).ulps);
     CHECK(srl::qmath::neg_log_q28(1U << 24) == 0U);
     CHECK(srl::qmath::neg_log_q28(0U) == 0U);  // outside the domain: 0, no trap
 }
@@ -171,8 +192,8 @@ TEST_CASE("fixed sampler: same words, same deviate as the double sampler, stream
         }
     }
     INFO("Q.28: max |diff| " << worst28 << "; q16_16: " << worst16 << "; out of step " << out_of_step);
-    CHECK(worst28 <= 4.0 * std::ldexp(1.0, -28));
-    CHECK(worst16 <= 0.5 * ulp<q16_16>() + 4.0 * std::ldexp(1.0, -28));
+    CHECK(worst28 <= bound_of<q16_16>(srl::fx::Bounded::kernel_normal_q28));
+    CHECK(worst16 <= bound_of<q16_16>(srl::fx::Bounded::standard_normal));
     CHECK(out_of_step <= 2);  // a test within ~1e-8 of its boundary: expected ~0 per 10^6
 }
 

@@ -91,16 +91,16 @@ TEST_CASE("stochastic rounding: add_mul saturates once; a zero product adds exac
         CHECK((s == 0 || s == 1));  // 3 - 2.5 = 0.5 ulp: 0 or 1
     }
     // eq. 4 in fixed point: sigma 0 (eps 0, divisor 1) is not moved
-    using tr = srl::scalar_traits<q4_12>;
-    tr::dither d = tr::dither::from_seed(3);
-    CHECK(tr::reinforce_sigma(q4_12{}, q4_12{}, q4_12(0.25), q4_12(1.0), d) == q4_12{});
+    using A = srl::ReinforceS<q4_12, 1, 1, 1>;
+    A::Dither d = A::Dither::from_seed(3);
+    CHECK(A::reinforce_sigma(q4_12{}, q4_12{}, q4_12(0.25), d) == q4_12{});
     // and for sigma > 0 it is eta_delta (eps^2 - sigma^2) / sigma to within 2 ulp
     const q4_12 sigma(0.75), eps(-1.1), ed(0.125);
     const double exact = 0.75 + 0.125 * (static_cast<double>(eps) * static_cast<double>(eps) - 0.75 * 0.75) / 0.75;
-    for (int i = 0; i < 100; ++i) CHECK(std::abs(static_cast<double>(tr::reinforce_sigma(sigma, eps, ed, sigma, d)) - exact) <= 2.0 / 4096);
+    for (int i = 0; i < 100; ++i) CHECK(std::abs(static_cast<double>(A::reinforce_sigma(sigma, eps, ed, d)) - exact) <= 2.0 / 4096);
 }
 
-TEST_CASE("stochastic rounding: mix(d, a, b) is d a + (1 - d) b, unbiased, one rounding", "[fixed][rounding]") {
+TEST_CASE("stochastic rounding: dot(d, a, 1 - d, b) is d a + (1 - d) b, unbiased, one rounding", "[fixed][rounding]") {
     srl::DitherLcg g(99U);
     const q4_12 d = q4_12(0.5);
     const q4_12 a = raw<q4_12>(3001);
@@ -108,15 +108,15 @@ TEST_CASE("stochastic rounding: mix(d, a, b) is d a + (1 - d) b, unbiased, one r
     double sum = 0;
     const int n = 40000;
     for (int i = 0; i < n; ++i) {
-        const auto r = srl::mix_stochastic(d, a, b, g.next()).raw();
+        const auto r = srl::dot_stochastic(d, a, q4_12(1.0) - d, b, g.next()).raw();
         REQUIRE((r == 2500 || r == 2501));
         sum += r;
     }
     CHECK(std::abs(sum / n - 2500.5) <= 5 * 0.5 / std::sqrt(double(n)));
     // d = 1 and d = 0 select exactly; round to nearest would give 2501 every time above
-    CHECK(srl::mix_stochastic(q4_12(1.0), a, b, g.next()) == a);
-    CHECK(srl::mix_stochastic(q4_12(0.0), a, b, g.next()) == b);
-    const q16_16 r = srl::mix_stochastic(q16_16(0.5), q16_16(1.0), q16_16(0.0), g.next());
+    CHECK(srl::dot_stochastic(q4_12(1.0), a, q4_12(0.0), b, g.next()) == a);
+    CHECK(srl::dot_stochastic(q4_12(0.0), a, q4_12(1.0), b, g.next()) == b);
+    const q16_16 r = srl::dot_stochastic(q16_16(0.5), q16_16(1.0), q16_16(0.5), q16_16(0.0), g.next());
     CHECK(r == q16_16(0.5));
 }
 

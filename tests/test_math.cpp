@@ -154,24 +154,23 @@ TEST_CASE("special values of exp(float)", "[math]") {
 }
 
 TEST_CASE("all_finite finds inf and NaN anywhere", "[math]") {
-    using tr = srl::scalar_traits<double>;
     double a[37];
     for (int i = 0; i < 37; ++i) a[i] = (i - 18) * 1e300;
-    CHECK(tr::all_finite(a, 37));
+    CHECK(srl::all_finite(a, 37));
     for (double bad : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
                        std::numeric_limits<double>::quiet_NaN()}) {
         for (int pos : {0, 17, 36}) {
             const double keep = a[pos];
             a[pos] = bad;
-            CHECK_FALSE(tr::all_finite(a, 37));
+            CHECK_FALSE(srl::all_finite(a, 37));
             a[pos] = keep;
         }
     }
     float f[5] = {std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
                   std::numeric_limits<float>::denorm_min(), 0.0f, -0.0f};
-    CHECK(srl::scalar_traits<float>::all_finite(f, 5));
+    CHECK(srl::all_finite(f, 5));
     f[3] = std::numeric_limits<float>::infinity();
-    CHECK_FALSE(srl::scalar_traits<float>::all_finite(f, 5));
+    CHECK_FALSE(srl::all_finite(f, 5));
 }
 
 TEST_CASE("special values of exp and log", "[math]") {

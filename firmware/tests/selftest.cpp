@@ -169,13 +169,13 @@ template <class F> bool finiteness_marks_work() {
     volatile F kinds[] = {F(0), -F(0), F(1), -F(2.5), lim::max(), lim::lowest(), lim::min(), lim::denorm_min()};
     F a[8] = {};
     for (std::size_t i = 0; i < 8; ++i) a[i] = kinds[i];
-    bool ok = tr::all_finite(a, 8);
+    bool ok = srl::all_finite(a, 8);
     volatile F bad[] = {lim::infinity(), -lim::infinity(), lim::quiet_NaN()};
     for (std::size_t b = 0; b < 3; ++b) {
         for (std::size_t i = 0; i < 8; ++i) {
             const F keep = a[i];
             a[i] = bad[b];
-            ok = ok && !tr::all_finite(a, 8);
+            ok = ok && !srl::all_finite(a, 8);
             a[i] = keep;
         }
     }

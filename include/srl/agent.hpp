@@ -1,10 +1,12 @@
-// The six learners of the paper as one template: S*RL (eqs. 3, 5) or
-// REINFORCE SUN (eqs. 2, 4), with the noise on synapses, units or the network.
-// Read top to bottom: act() is the forward pass (eq. 1), learn() is one trial's
-// updates in the authors' order (shared/spec/ALGORITHM.md, "One trial").
+// The six learners of the paper as one template: S*RL (eqs. 3, 5) or REINFORCE SUN
+// (eqs. 2, 4), with the noise on synapses, units or the network. Every equation of the
+// learners is written once, here: act() is the forward pass (eq. 1), learn() is one
+// trial's updates in the authors' order (docs/ALGORITHM.md, "One trial"). Where 16-bit fixed
+// point computes differently (wider sums and weights, eq. 4 in 32 bits), an `if constexpr
+// (narrow)` branch says so beside the plain form.
 //
-// Heap-free and statically sized: an Agent is plain arrays, sized by its
-// template parameters. No exceptions, no RTTI, no I/O.
+// Heap-free and statically sized: an Agent is plain arrays, sized by its template
+// parameters. No exceptions, no RTTI, no I/O.
 //
 // Random draws, a documented contract (so a reference can be fed the same noise):
 //   streams = srl::agent_streams(seed)
@@ -16,16 +18,18 @@
 //     synapse: S = H*J, s = j*H + k;  unit: S = J, s = j;  network: S = 1, s = 0.
 // Fixed point also rounds learn()'s updates stochastically, with offsets from a generator
 // of its own (scalar_traits<T>::dither, seeded from the seed): the noise stream is the same.
-// 16-bit fixed point keeps the output weights w_kj in scalar_traits<T>::weight, a format with
-// one more integer bit (q4_12: q5_11, since |w| grows with H), and draws them in that format.
+// 16-bit fixed point keeps the output weights w_kj in a format with one more integer bit
+// (q4_12: q5_11, weight_type) and draws them in that format.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 #include "detail/config.hpp"
+#include "fixed.hpp"
 #include "params.hpp"
 #include "random.hpp"
 #include "scalar.hpp"
@@ -46,17 +50,23 @@ class Agent {
     static_assert(scalar_traits<T>::is_specialized,
                   "srl::Agent<T>: T needs an srl::scalar_traits specialisation (float, double, srl::fixed)");
     using tr = scalar_traits<T>;
-    static_assert(In + 1 <= tr::max_sum_terms && Hidden <= tr::max_sum_terms,
-                  "srl::Agent: I = In + 1 and Hidden must not exceed scalar_traits<T>::max_sum_terms "
-                  "(1024 for 16-bit fixed point: the forward sums' 32-bit accumulator)");
+    using fmt = fx::layout<T>;
+    /// 16-bit fixed point: the forward sums in a 32-bit accumulator with guard bits, the output
+    /// weights with one more integer bit, eq. 4's bracket in 32 bits (fixed/mixed.hpp).
+    static constexpr bool narrow = fmt::narrow;
+    static_assert(!narrow || (In + 1 <= 1024 && Hidden <= 1024),
+                  "srl::Agent: I = In + 1 and Hidden must not exceed 1024 for 16-bit fixed point "
+                  "(the forward sums' 32-bit accumulator)");
 
 public:
     using scalar_type = T;
     /// The type of the output weights w_kj: T, except for 16-bit fixed point, which keeps them
-    /// with one more integer bit (q4_12: q5_11; scalar_traits<T>::weight).
-    using weight_type = typename tr::weight;
+    /// with one more integer bit (q4_12: q5_11).
+    using weight_type = typename fmt::weight;
     using state_type = std::array<T, In>;
     using action_type = std::array<T, Out>;
+    /// The rounding offsets' generator of the updates (fixed point; empty for floating types).
+    using Dither = typename tr::dither;
 
     static constexpr Rule rule = R;
     static constexpr Noise noise_level = N;
@@ -71,10 +81,10 @@ public:
         : params_(params), status_(params.validate()) {
         AgentStreams streams = agent_streams(seed);
         noise_rng_ = streams.noise;
-        dither_ = tr::dither::from_seed(seed);
+        dither_ = Dither::from_seed(seed);
         if (status_ != Status::ok) return;  // every array stays zero; act/learn refuse
         for (T& value : v_[0]) value = draw_initial(streams.init, params_.weight_min, params_.weight_max);
-        for (W& value : w_[0]) value = draw_initial(streams.init, tr::to_weight(params_.weight_min), tr::to_weight(params_.weight_max));
+        for (W& value : w_[0]) value = draw_initial(streams.init, to_weight(params_.weight_min), to_weight(params_.weight_max));
         for (T& value : sigma_[0]) value = draw_initial(streams.init, params_.sigma_min, params_.sigma_max);
         draw_noise();  // trial 0's noise
     }
@@ -101,7 +111,7 @@ public:
     Status learn(T reward) noexcept {
         if (!params_ok()) return status_ = Status::invalid_params;
         if (!pending_) return status_ = Status::no_action;
-        if (!(reward >= tr::zero() && reward <= tr::one())) return status_ = Status::invalid_reward;
+        if (!(reward >= zero && reward <= one)) return status_ = Status::invalid_reward;
 
         const T delta = reward - r_hat_;  // r_hat from before this trial
 
@@ -132,29 +142,33 @@ public:
             SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) {
                 const std::size_t s = j * Hidden + k;
                 const T dw = delta_y[k] * eps_[sigma_index(j, k)];
-                back[k] += tr::mul_weight(dw, w[s]);
-                w_next[s] = tr::add_mul_weight(w[s], eta_w, dw, dither_);
+                if constexpr (narrow) {
+                    back[k] += fx::mul_round<T>(dw, w[s]);  // dw (Q.F) times w (Q.F-1), rounded to T
+                } else {
+                    back[k] += dw * w[s];
+                }
+                w_next[s] = tr::mul_add(w[s], eta_w, dw, dither_);
                 mark(marks, w_next[s]);
             }
         }
         // dv_ik = back_k y_k (1 - y_k) x_i (no lambda, no 1/H: as the authors' code);  v_ik += eta_v dv_ik
-        for (std::size_t k = 0; k < Hidden; ++k) back[k] = tr::mul_unit(tr::one() - y_[k], tr::mul_unit(y_[k], back[k]));
+        for (std::size_t k = 0; k < Hidden; ++k) back[k] = mul_unit(one - y_[k], mul_unit(y_[k], back[k]));
         for (std::size_t k = 0; k < Hidden; ++k) {
             SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
-                v_next[k * fan_in + i] = tr::add_mul(v[k * fan_in + i], eta_v, tr::mul_unit(x_[i], back[k]), dither_);
+                v_next[k * fan_in + i] = tr::mul_add(v[k * fan_in + i], eta_v, mul_unit(x_[i], back[k]), dither_);
                 mark(marks, v_next[k * fan_in + i]);
             }
         }
         // sigma updates from this trial's eps and the sigma it was drawn from, only where
         // sigma > 0. That gate (footnote 6) needs no branch: where a sigma is 0 its eps is 0
-        // too (eps = sigma z, and load_state refuses anything else), so both updates below
+        // too (eps = sigma z, and restore() refuses anything else), so both updates below
         // add exactly 0 there and the sigma stays 0; only eq. 4's divisor must avoid 0.
         const T eta_delta = tr::mul(params_.eta_sigma, delta, dither_);
-        T y_mean = tr::zero();
+        T y_mean = zero;
         if constexpr (R == Rule::srl && N != Noise::synapse) {
             Sum y_sum{};
-            for (std::size_t k = 0; k < Hidden; ++k) y_sum += tr::widen(y_[k]);
-            y_mean = tr::narrow_div_count(y_sum, Hidden);
+            for (std::size_t k = 0; k < Hidden; ++k) y_sum += widen(y_[k]);
+            y_mean = narrow_mean(y_sum, Hidden);
         }
         constexpr std::size_t rows = N == Noise::synapse ? Out : sigma_count;  // s = row * cols + col
         constexpr std::size_t cols = N == Noise::synapse ? Hidden : 1;
@@ -168,18 +182,17 @@ public:
                 T updated;
                 if constexpr (R == Rule::srl) {
                     // eq. 5: sigma += eta_s delta y*_k (|eps| - c_s sigma), y* = y_k (synapse) or mean_k y_k
-                    updated = tr::add_mul(sigma_s, eta_delta_y[col], tr::abs(eps) - c_sigma * sigma_s, dither_);
+                    updated = tr::mul_add(sigma_s, eta_delta_y[col], abs(eps) - c_sigma * sigma_s, dither_);
                 } else {
                     // eq. 4: sigma += eta_s delta (eps^2 - sigma^2) / sigma (divided by 1 where sigma is 0)
-                    const T divisor = sigma_s > tr::zero() ? sigma_s : tr::one();
-                    updated = tr::reinforce_sigma(sigma_s, eps, eta_delta, divisor, dither_);
+                    updated = reinforce_sigma(sigma_s, eps, eta_delta, dither_);
                 }
-                sigma_next[s] = updated < tr::zero() ? tr::zero() : updated;  // sigma >= 0, no upper clamp
+                sigma_next[s] = updated < zero ? zero : updated;  // sigma >= 0, no upper clamp
                 mark(marks, sigma_next[s]);
             }
         }
         if constexpr (guarded) {
-            if (!tr::marks_finite(marks)) {  // the old bank is untouched: nothing changed
+            if (!FiniteMarks::finite(marks)) {  // the old bank is untouched: nothing changed
                 pending_ = false;
                 return status_ = Status::non_finite_update;
             }
@@ -187,10 +200,48 @@ public:
         }
         draw_noise();  // the next trial's noise, from the new sigma
         // footnote 5: r_hat = d r + (1 - d) r_hat
-        r_hat_ = tr::mix(params_.discount, reward, r_hat_, dither_);
+        r_hat_ = tr::dot(params_.discount, reward, one - params_.discount, r_hat_, dither_);
         pending_ = false;
         ++trials_;
         return status_ = Status::ok;
+    }
+
+    /// eq. 4's new sigma, sigma + eta_delta (eps^2 - sigma^2) / sigma, before the clamp at 0
+    /// (eta_delta = eta_s delta; where sigma = 0, and so eps = 0, the divisor is 1 and the step
+    /// 0). Floating types evaluate it as written. Fixed point evaluates the same value as
+    /// sigma + eta_delta (eps z - sigma) with z = eps / sigma, without the squares of small
+    /// values (which keep no bits for a sigma of a few ulp) and the division that amplifies
+    /// their rounding; 16-bit formats form the bracket in 32 bits, since eps z = sigma z^2
+    /// leaves the format once sigma nears its top. Public for the tests and `srl accuracy`.
+    static T reinforce_sigma(T sigma, T eps, T eta_delta, Dither& dither) noexcept {
+        const T divisor = sigma > zero ? sigma : one;
+        if constexpr (tr::has_non_finite) {
+            return sigma + eta_delta * (eps * eps - sigma * sigma) / divisor;
+        } else if constexpr (narrow) {
+            using Rep = typename T::rep;
+            constexpr int F = T::frac_bits;
+            static_assert(F <= std::numeric_limits<Rep>::digits - 2, "eq. 4: the bounds below need 3 integer bits");
+            using Wide = typename fmt::wide;  // T's fraction bits in 32 bits
+            const T z = eps / divisor;
+            // eps z exact in 32 bits (|.| <= 2^30), rounded to Q.F: |bracket| <= 2^(30 - F) + 2^15 raw units
+            const Wide bracket = fx::mul_round<Wide>(eps, z) - fx::convert<Wide>(sigma);
+            const std::uint32_t bits = dither.next();
+            const std::int32_t ed = eta_delta.raw();
+            if (SRL_LIKELY(static_cast<std::uint32_t>(ed + (1 << F)) <= (2U << F))) {
+                // |eta_delta| <= 1 (the defaults: eta_s = 1/2, |delta| <= 1): |ed bracket| <= 2^30 + 2^(15 + F),
+                // plus the offset's < 2^F: below 2^31 for every F <= 13
+                const auto p = static_cast<std::int32_t>(ed * bracket.raw());
+                const auto step = detail::fx::shr_stochastic<F>(p, bits);
+                return T::from_raw(detail::fx::narrow<typename T::overflow_policy, Rep>(static_cast<std::int32_t>(sigma.raw() + step)));
+            }
+            // |eta_s delta| above 1 (an eta_s above 1): the product in 64 bits (on words where there
+            // is no long multiply)
+            const std::int64_t p = detail::fx::mul_wide(ed, bracket.raw());
+            const std::int64_t step = detail::fx::shr_stochastic<F>(p, bits);
+            return T::from_raw(detail::fx::narrow<typename T::overflow_policy, Rep>(static_cast<std::int64_t>(sigma.raw() + step)));
+        } else {
+            return tr::mul_add(sigma, eta_delta, eps * (eps / divisor) - sigma, dither);
+        }
     }
 
     // ------------------------------------------------------------ inspection
@@ -198,7 +249,7 @@ public:
 
     /// v_ik, the weight from input i to hidden unit k; i == In is the bias weight.
     T hidden_weight(std::size_t k, std::size_t i) const noexcept {
-        return k < Hidden && i < fan_in ? v_[bank_][k * fan_in + i] : tr::zero();
+        return k < Hidden && i < fan_in ? v_[bank_][k * fan_in + i] : zero;
     }
     /// w_kj, the mean weight of the synapse from hidden unit k to output j.
     weight_type output_weight(std::size_t j, std::size_t k) const noexcept {
@@ -206,14 +257,14 @@ public:
     }
     /// The sigma that governs synapse kj (sigma_kj, sigma_j or sigma).
     T sigma(std::size_t j, std::size_t k) const noexcept {
-        return j < Out && k < Hidden ? sigma_[bank_][sigma_index(j, k)] : tr::zero();
+        return j < Out && k < Hidden ? sigma_[bank_][sigma_index(j, k)] : zero;
     }
     /// The eps on synapse kj for the current trial.
     T eps(std::size_t j, std::size_t k) const noexcept {
-        return j < Out && k < Hidden ? eps_[sigma_index(j, k)] : tr::zero();
+        return j < Out && k < Hidden ? eps_[sigma_index(j, k)] : zero;
     }
     /// y_k from the last act().
-    T hidden_output(std::size_t k) const noexcept { return k < Hidden ? y_[k] : tr::zero(); }
+    T hidden_output(std::size_t k) const noexcept { return k < Hidden ? y_[k] : zero; }
     /// o_j from the last act().
     const action_type& action() const noexcept { return o_; }
     /// r_hat, the expected reward (0 at the start).
@@ -258,12 +309,12 @@ public:
     /// is zero, or r_hat is outside [0,1]. Any pending act() is cancelled.
     Status restore(const Snapshot& st) noexcept {
         if (!params_ok()) return status_ = Status::invalid_params;
-        if (!all_finite(st.v) || !all_finite(st.w) || !all_finite(st.sigma) || !all_finite(st.eps) ||
-            !(st.r_hat >= tr::zero() && st.r_hat <= tr::one())) {
+        if (!finite(st.v) || !finite(st.w) || !finite(st.sigma) || !finite(st.eps) ||
+            !(st.r_hat >= zero && st.r_hat <= one)) {
             return status_ = Status::invalid_snapshot;
         }
         for (std::size_t s = 0; s < sigma_count; ++s) {
-            if (st.sigma[s] < tr::zero() || (st.sigma[s] == tr::zero() && !(st.eps[s] == tr::zero()))) {
+            if (st.sigma[s] < zero || (st.sigma[s] == zero && !(st.eps[s] == zero))) {
                 return status_ = Status::invalid_snapshot;
             }
         }
@@ -273,7 +324,7 @@ public:
         eps_ = st.eps;
         r_hat_ = st.r_hat;
         noise_rng_ = Xoshiro128ss::from_state(st.rng[0], st.rng[1], st.rng[2], st.rng[3]);
-        dither_ = tr::dither::from_state(st.dither);
+        dither_ = Dither::from_state(st.dither);
         pending_ = false;
         return status_ = Status::ok;
     }
@@ -295,18 +346,21 @@ public:
 private:
     static constexpr bool guarded = tr::has_non_finite;   // floating types: check every update
     static constexpr std::size_t banks = guarded ? 2 : 1;  // ... so they keep the old values in a second bank
-    using Sum = typename tr::accumulator;                  // the forward sums (wider for 16-bit fixed point)
+    static constexpr T zero = T{};
+    static constexpr T one = tr::from_double(1.0);
+    /// The forward sums' type (and the sum behind mean_k y_k): T, or for 16-bit fixed point a
+    /// 32-bit accumulator with guard bits (q4_12: Q.16).
+    using Sum = typename fmt::accumulator;
     using W = weight_type;
     template <std::size_t Size> using Buffer = std::array<T, Size>;
     template <std::size_t Size> using Banked = std::array<Buffer<Size>, banks>;
+    using FiniteMarks = detail::finite_marks<T>;
     struct NoMarks {};
-    template <class U, bool> struct MarksOf { using type = NoMarks; };
-    template <class U> struct MarksOf<U, true> { using type = typename scalar_traits<U>::finite_mark; };
-    using Marks = typename MarksOf<T, guarded>::type;
+    using Marks = std::conditional_t<guarded, typename FiniteMarks::marks, NoMarks>;
 
     template <class V> static void mark(Marks& marks, V value) noexcept {
         if constexpr (guarded) {
-            tr::add_finite_mark(marks, value);
+            FiniteMarks::add(marks, value);
         } else {
             (void)marks;
             (void)value;
@@ -315,26 +369,63 @@ private:
 
     bool params_ok() const noexcept { return status_ != Status::invalid_params; }
 
+    // T as a term of a sum, and a sum of n terms divided by n back in T.
+    SRL_ALWAYS_INLINE static Sum widen(T x) noexcept {
+        if constexpr (narrow) {
+            return fx::convert<Sum>(x);  // exact: the guard bits are zero
+        } else {
+            return x;
+        }
+    }
+    SRL_ALWAYS_INLINE static T narrow_mean(Sum sum, std::size_t n) noexcept {
+        if constexpr (narrow) {
+            return fx::div_count_narrow<T>(sum, n);
+        } else {
+            return tr::div_count(sum, n);
+        }
+    }
+    static W to_weight(T x) noexcept {
+        if constexpr (narrow) {
+            return fx::convert<W>(x);  // rounded by the policy
+        } else {
+            return x;
+        }
+    }
+
     Status forward(const state_type& state) noexcept {
         if (!params_ok()) return status_ = Status::invalid_params;
         for (const T& value : state) {
-            if (!(value >= tr::zero() && value <= tr::one())) return status_ = Status::invalid_state;
+            if (!(value >= zero && value <= one)) return status_ = Status::invalid_state;
         }
         for (std::size_t i = 0; i < In; ++i) x_[i] = state[i];
-        x_[In] = tr::one();  // the bias input, last
+        x_[In] = one;  // the bias input, last
         const T* const v = v_[bank_].data();  // read once: a call on a slow path would force reloads
         const W* const w = w_[bank_].data();
         // hidden layer: net_k = (sum_i v_ik x_i) / I, y_k = logistic(lambda net_k)
         for (std::size_t k = 0; k < Hidden; ++k) {
             Sum sum{};
-            SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) sum += tr::widen_product(x_[i], v[k * fan_in + i]);
-            y_[k] = tr::logistic(params_.lambda * tr::narrow_div_count(sum, fan_in));
+            SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
+                if constexpr (narrow) {
+                    sum += fx::mul_floor<Sum>(x_[i], v[k * fan_in + i]);  // exact product, floored to Q.(F + G)
+                } else {
+                    sum += x_[i] * v[k * fan_in + i];
+                }
+            }
+            y_[k] = tr::logistic(params_.lambda * narrow_mean(sum, fan_in));
         }
         // eq. 1: net_j = (sum_k y_k (w_kj + eps_*)) / H, o_j = logistic(lambda net_j)
         for (std::size_t j = 0; j < Out; ++j) {
             Sum sum{};
-            SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) sum += tr::widen_synapse(y_[k], w[j * Hidden + k], eps_[sigma_index(j, k)]);
-            o_[j] = tr::logistic(params_.lambda * tr::narrow_div_count(sum, Hidden));
+            SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) {
+                const T eps = eps_[sigma_index(j, k)];
+                if constexpr (narrow) {
+                    // w + eps exact in 32 bits (no saturation before the product), the exact product floored to Q.(F + G)
+                    sum += fx::mul_floor<Sum>(y_[k], fx::add_exact<typename fmt::wide>(w[j * Hidden + k], eps));
+                } else {
+                    sum += y_[k] * (w[j * Hidden + k] + eps);
+                }
+            }
+            o_[j] = tr::logistic(params_.lambda * narrow_mean(sum, Hidden));
         }
         pending_ = true;
         return status_ = Status::ok;
@@ -353,9 +444,7 @@ private:
         noise_rng_ = g;
     }
 
-    template <class Array> static bool all_finite(const Array& a) noexcept {
-        return scalar_traits<typename Array::value_type>::all_finite(a.data(), a.size());
-    }
+    template <class Array> static bool finite(const Array& a) noexcept { return all_finite(a.data(), a.size()); }
 
     Params<T> params_;
     Status status_;
@@ -368,10 +457,10 @@ private:
     Buffer<Hidden> y_{};
     action_type o_{};
     unsigned bank_ = 0;                   // the bank that holds the current v, w, sigma
-    T r_hat_ = tr::zero();
+    T r_hat_ = zero;
     std::uint64_t trials_ = 0;
     bool pending_ = false;
-    typename tr::dither dither_{};        // the offsets of stochastic rounding (fixed point; empty for floating)
+    Dither dither_{};                     // the offsets of stochastic rounding (fixed point; empty for floating)
 };
 
 // The six learners of the paper.

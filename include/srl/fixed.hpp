@@ -3,7 +3,9 @@
 #pragma once
 
 #include "fixed/fixed.hpp"
+#include "fixed/bounds.hpp"
 #include "fixed/math.hpp"
+#include "fixed/mixed.hpp"
 #include "fixed/rounding.hpp"
 #include "fixed/traits.hpp"
 #include "fixed/ziggurat.hpp"

@@ -3,12 +3,10 @@
 // source gives the same bits on a workstation and on a Cortex-M, and so that
 // the Gaussian sampler's tables can be computed at compile time.
 //
-// Accuracy (measured by tests/test_math.cpp against the host's libm):
+// Accuracy (asserted by tests/test_math.cpp against the host's libm):
 //   exp: |error| <= 1 ulp over the whole finite range (subnormal results: 1 ulp of the
-//        subnormal grid), correctly rounded in ~99.9% (double) and ~99.55% (float) of
-//        cases on [-30, 30] (table of 2^(j/N) with a relative tail, N = 128 / 32,
-//        Cody-Waite reduction, Taylor polynomial of degree 5 / 3; every float in
-//        (-104, 89) checked once: within 1 ulp, 99.95% correctly rounded);
+//        subnormal grid); a table of 2^(j/N) with a relative tail, N = 128 / 32,
+//        Cody-Waite reduction, Taylor polynomial of degree 5 / 3;
 //   log: |error| < 1 ulp for positive normal inputs (atanh series on
 //        m in [sqrt(1/2), sqrt(2))).
 // Compile with -ffp-contract=off (our toolchain files and CMake presets do) so no

@@ -27,7 +27,7 @@ template <class T> struct Params {
     T lambda = default_lambda;       ///< logistic steepness
     T weight_min = -default_weight_bound;  ///< initial v, w ~ U[weight_min, weight_max]
     T weight_max = default_weight_bound;
-    T sigma_min = tr::zero();        ///< initial sigma ~ U[sigma_min, sigma_max]
+    T sigma_min = T{};        ///< initial sigma ~ U[sigma_min, sigma_max]
     T sigma_max = default_sigma_max;
     /// The authors' code rounds every initial weight and sigma to 2 decimals
     /// (a sigma may then start at exactly 0 and never learn). Off by default.
@@ -36,14 +36,15 @@ template <class T> struct Params {
     /// ok, or invalid_params when a value is non-finite, negative where it must
     /// not be, discount outside [0,1], lambda <= 0, or a bound pair is reversed.
     constexpr Status validate() const noexcept {
-        const T z = tr::zero();
+        const T z{};
+        constexpr T one = tr::from_double(1.0);
         const T fields[] = {eta_w, eta_v, eta_sigma, discount, c_sigma, lambda,
                             weight_min, weight_max, sigma_min, sigma_max};
         for (const T& f : fields) {
             if (!tr::is_finite(f)) return Status::invalid_params;
         }
         if (eta_w < z || eta_v < z || eta_sigma < z || c_sigma < z) return Status::invalid_params;
-        if (discount < z || discount > tr::one()) return Status::invalid_params;
+        if (discount < z || discount > one) return Status::invalid_params;
         if (!(lambda > z)) return Status::invalid_params;
         if (weight_max < weight_min) return Status::invalid_params;
         if (sigma_min < z || sigma_max < sigma_min) return Status::invalid_params;

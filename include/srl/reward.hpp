@@ -14,9 +14,10 @@ template <class T, std::size_t J>
 T reward(const std::array<T, J>& target, const std::array<T, J>& action) noexcept {
     static_assert(J >= 1, "srl::reward: at least one output");
     using tr = scalar_traits<T>;
-    T sum = tr::zero();
-    for (std::size_t j = 0; j < J; ++j) sum += tr::abs(target[j] - action[j]);
-    return tr::one() - tr::div_count(sum, J);
+    constexpr T one = tr::from_double(1.0);
+    T sum{};
+    for (std::size_t j = 0; j < J; ++j) sum += abs(target[j] - action[j]);
+    return one - tr::div_count(sum, J);
 }
 
 }  // namespace srl

@@ -4,7 +4,7 @@
 //
 // The layer tables are computed at compile time from R and V with srl::math
 // (portable IEEE operations), so every compiler and target gets the same
-// tables; the fixed-point sampler (srl/fixed_*.hpp) converts the same tables to
+// tables; the fixed-point sampler (srl/fixed/ziggurat.hpp) converts the same tables to
 // integers at compile time.
 #pragma once
 

@@ -188,9 +188,8 @@ private:
 /// Covers every value the six learners reach (docs/FIXED_POINT.md); ulp 2^-16.
 using q16_16 = fixed<std::int32_t, 16>;
 /// 16-bit Q4.12 (range [-8, 8), ulp 2^-12), 32-bit intermediate: for Cortex-M0-class parts.
-/// Chosen from the measured ranges and learning results of the six learners: weights, the
-/// logistic's useful input range and the noise fit; larger values saturate
-/// (docs/FIXED_POINT.md, "Choosing the 16-bit format").
+/// The learners keep its output weights in q5_11 and its sums in 32 bits (fixed/mixed.hpp);
+/// larger values saturate (docs/FIXED_POINT.md, "Choosing the 16-bit format").
 using q4_12 = fixed<std::int16_t, 12>;
 
 }  // namespace srl

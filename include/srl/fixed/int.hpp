@@ -267,9 +267,9 @@ SRL_ALWAYS_INLINE constexpr std::int32_t mul_shr_words(std::int32_t a, std::int3
 }
 
 /// mul_shr_words out of line: srl::fixed's 32-bit operator* on targets without a long multiply.
-/// Inline, its ~40 instructions at every product of an unrolled learner made the Cortex-M0 6x6
-/// q16_16 example 31.4 KB of flash (the budget is 32 KiB); as a call it is 24.6 KB, for ~8% more
-/// instructions per trial.
+/// Inline, its ~40 instructions at every product of an unrolled learner cost more flash than a
+/// Cortex-M0 part of 32 KiB holds; as a call it costs a few more instructions per product
+/// (docs/FOOTPRINT.md measures both).
 template <class Overflow, class Rounding, int F>
 SRL_NOINLINE constexpr std::int32_t mul_shr_words_call(std::int32_t a, std::int32_t b) noexcept {
     return mul_shr_words<Overflow, Rounding, F>(a, b);

@@ -4,14 +4,9 @@
 // No floating-point operation runs at run time: the tables are computed at
 // compile time in double (srl::math, constexpr) and stored as integers.
 //
-// Error bounds (docs/FIXED_POINT.md; regenerate with `srl accuracy`, checked by
-// tests/test_fixed_math.cpp against the host's libm in double):
-//   logistic      q16_16: |error| <= 2^-16 (1 ulp) for every input;
-//                 any format: |error| <= 0.5 ulp + 7.0e-6
-//   div_count     |error| < 0.75 ulp (reciprocal of 2^(digits+1) bits, rounded product)
-//   abs           exact (saturating: abs(lowest()) = max())
-//   qmath::exp_neg_q31  |error| <= 6 units of 2^-31 on t in [0, 16) (3.93 measured; 11.5 analytic)
-//   qmath::neg_log_q28  |error| <= 1 unit of 2^-28 on u in [1, 2^24] (0.83 measured, exhaustive)
+// Their error bounds are published in one table, srl/fixed/bounds.hpp (logistic, div_count,
+// abs, the exp/log kernels), asserted by tests/test_fixed_math.cpp against the host's libm
+// and measured by `srl accuracy` (docs/FIXED_POINT.md, "Error bounds").
 #pragma once
 
 #include <cstddef>
@@ -154,6 +149,21 @@ template <class U> SRL_ALWAYS_INLINE constexpr U reciprocal(std::size_t n, int k
 template <class Rep, int F, class O, class R>
 SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> abs(fixed<Rep, F, O, R> x) noexcept {
     return x.raw() < 0 ? -x : x;
+}
+
+/// u b for u in [0, 1] (an input x_i, a logistic output y_k, 1 - y_k): |u b| <= |b| and u b
+/// has b's sign, so the rounded product always fits and needs no saturation test. The same
+/// value as u * b (16-bit formats rounding to nearest: the product in 32 bits, rounded, stored;
+/// other formats use operator*).
+template <class Rep, int F, class O, class R>
+SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> mul_unit(fixed<Rep, F, O, R> u, fixed<Rep, F, O, R> b) noexcept {
+    using T = fixed<Rep, F, O, R>;
+    if constexpr (sizeof(Rep) <= 2 && F > 0 && std::is_same_v<R, nearest>) {
+        const auto p = static_cast<std::int32_t>(static_cast<std::int32_t>(u.raw()) * static_cast<std::int32_t>(b.raw()));
+        return T::from_raw(static_cast<Rep>(detail::fx::shr_round<nearest>(p, F)));
+    } else {
+        return u * b;
+    }
 }
 
 /// x / n for a count n (a layer's size): a multiplication by the reciprocal

@@ -69,33 +69,36 @@ SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> mul_stochastic(fixed<Rep, F, O, 
     return T::from_raw(detail::fx::narrow<O, Rep>(detail::fx::shr_stochastic<F>(p, bits)));
 }
 
-/// x + a * b, the product stochastically rounded, the sum saturated once.
-template <class Rep, int F, class O, class R>
-SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> add_mul_stochastic(fixed<Rep, F, O, R> x, fixed<Rep, F, O, R> a,
-                                                 fixed<Rep, F, O, R> b, std::uint32_t bits) noexcept {
+/// x + a * b for x in T's format or another (an output weight with fewer fraction bits):
+/// the exact product (Q.2F, in T's wide type) stochastically rounded to x's fraction bits, the
+/// sum narrowed once by x's overflow policy. Scaling: |step| <= 2^(digits + 1 + F - XF).
+template <class XRep, int XF, class XO, class XR, class Rep, int F, class O, class R>
+SRL_ALWAYS_INLINE constexpr fixed<XRep, XF, XO, XR> add_mul_stochastic(fixed<XRep, XF, XO, XR> x, fixed<Rep, F, O, R> a,
+                                                                    fixed<Rep, F, O, R> b, std::uint32_t bits) noexcept {
     using T = fixed<Rep, F, O, R>;
     using W = typename T::wide;
+    static_assert(sizeof(XRep) <= sizeof(Rep) && XF <= 2 * F && 2 * F - XF <= 31,
+                  "srl::add_mul_stochastic: x's format is no wider than a's and b's");
     const W p = static_cast<W>(static_cast<W>(a.raw()) * static_cast<W>(b.raw()));
-    const W step = detail::fx::shr_stochastic<F>(p, bits);  // |step| <= 2^(digits + 1)
-    return T::from_raw(detail::fx::narrow<O, Rep>(static_cast<W>(static_cast<W>(x.raw()) + step)));
+    const W step = detail::fx::shr_stochastic<2 * F - XF>(p, bits);
+    return fixed<XRep, XF, XO, XR>::from_raw(detail::fx::narrow<XO, XRep>(static_cast<W>(static_cast<W>(x.raw()) + step)));
 }
 
 }  // namespace srl
 
 namespace srl {
 
-/// d a + (1 - d) b for d, a, b in [0, 1] (the expected reward's update, footnote 5): both
-/// products exact in the wide type, one stochastic rounding, so r_hat is not biased upward by
-/// the ties of d = 1/2 (round to nearest would raise it by one ulp on average).
+/// a b + c d, both products exact in the wide type, one stochastic rounding (the expected
+/// reward's update, footnote 5, as d r + (1 - d) r_hat: round to nearest would raise it by the
+/// ties of d = 1/2). Scaling and overflow: for |a|, |c| <= 1 the exact sum stays below
+/// 2^(2 digits + 1), within the wide type; the result is narrowed once by the policy.
 template <class Rep, int F, class O, class R>
-SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> mix_stochastic(fixed<Rep, F, O, R> d, fixed<Rep, F, O, R> a, fixed<Rep, F, O, R> b,
-                                             std::uint32_t bits) noexcept {
+SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> dot_stochastic(fixed<Rep, F, O, R> a, fixed<Rep, F, O, R> b, fixed<Rep, F, O, R> c,
+                                                              fixed<Rep, F, O, R> d, std::uint32_t bits) noexcept {
     using T = fixed<Rep, F, O, R>;
     using W = typename T::wide;
-    const T e = T::from_raw(detail::fx::narrow<O, Rep>(static_cast<W>(static_cast<W>(W{1} << F) - d.raw())));  // 1 - d
-    // |d a| + |e b| <= 2^(2 digits + 1): fits W for the inputs in [0, 1] (and any with |d|, |e| <= 2^F).
-    const auto p = static_cast<W>(static_cast<W>(static_cast<W>(d.raw()) * a.raw()) +
-                                  static_cast<W>(static_cast<W>(e.raw()) * b.raw()));
+    const auto p = static_cast<W>(static_cast<W>(static_cast<W>(a.raw()) * b.raw()) +
+                                  static_cast<W>(static_cast<W>(c.raw()) * d.raw()));
     return T::from_raw(detail::fx::narrow<O, Rep>(detail::fx::shr_stochastic<F>(p, bits)));
 }
 
