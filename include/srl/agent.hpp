@@ -111,7 +111,7 @@ public:
     Status learn(T reward) noexcept {
         if (!params_ok()) return status_ = Status::invalid_params;
         if (!pending_) return status_ = Status::no_action;
-        if (!(reward >= zero && reward <= one)) return status_ = Status::invalid_reward;
+        if (!(reward >= zero() && reward <= one())) return status_ = Status::invalid_reward;
 
         const T delta = reward - r_hat_;  // r_hat from before this trial
 
@@ -152,7 +152,7 @@ public:
             }
         }
         // dv_ik = back_k y_k (1 - y_k) x_i (no lambda, no 1/H: as the authors' code);  v_ik += eta_v dv_ik
-        for (std::size_t k = 0; k < Hidden; ++k) back[k] = mul_unit(one - y_[k], mul_unit(y_[k], back[k]));
+        for (std::size_t k = 0; k < Hidden; ++k) back[k] = mul_unit(one() - y_[k], mul_unit(y_[k], back[k]));
         for (std::size_t k = 0; k < Hidden; ++k) {
             SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
                 v_next[k * fan_in + i] = tr::mul_add(v[k * fan_in + i], eta_v, mul_unit(x_[i], back[k]), dither_);
@@ -164,7 +164,7 @@ public:
         // too (eps = sigma z, and restore() refuses anything else), so both updates below
         // add exactly 0 there and the sigma stays 0; only eq. 4's divisor must avoid 0.
         const T eta_delta = tr::mul(params_.eta_sigma, delta, dither_);
-        T y_mean = zero;
+        T y_mean = zero();
         if constexpr (R == Rule::srl && N != Noise::synapse) {
             Sum y_sum{};
             for (std::size_t k = 0; k < Hidden; ++k) y_sum += widen(y_[k]);
@@ -187,7 +187,7 @@ public:
                     // eq. 4: sigma += eta_s delta (eps^2 - sigma^2) / sigma (divided by 1 where sigma is 0)
                     updated = reinforce_sigma(sigma_s, eps, eta_delta, dither_);
                 }
-                sigma_next[s] = updated < zero ? zero : updated;  // sigma >= 0, no upper clamp
+                sigma_next[s] = updated < zero() ? zero() : updated;  // sigma >= 0, no upper clamp
                 mark(marks, sigma_next[s]);
             }
         }
@@ -200,7 +200,7 @@ public:
         }
         draw_noise();  // the next trial's noise, from the new sigma
         // footnote 5: r_hat = d r + (1 - d) r_hat
-        r_hat_ = tr::dot(params_.discount, reward, one - params_.discount, r_hat_, dither_);
+        r_hat_ = tr::dot(params_.discount, reward, one() - params_.discount, r_hat_, dither_);
         pending_ = false;
         ++trials_;
         return status_ = Status::ok;
@@ -214,7 +214,7 @@ public:
     /// their rounding; 16-bit formats form the bracket in 32 bits, since eps z = sigma z^2
     /// leaves the format once sigma nears its top. Public for the tests and `srl accuracy`.
     static T reinforce_sigma(T sigma, T eps, T eta_delta, Dither& dither) noexcept {
-        const T divisor = sigma > zero ? sigma : one;
+        const T divisor = sigma > zero() ? sigma : one();
         if constexpr (tr::has_non_finite) {
             return sigma + eta_delta * (eps * eps - sigma * sigma) / divisor;
         } else if constexpr (narrow) {
@@ -249,7 +249,7 @@ public:
 
     /// v_ik, the weight from input i to hidden unit k; i == In is the bias weight.
     T hidden_weight(std::size_t k, std::size_t i) const noexcept {
-        return k < Hidden && i < fan_in ? v_[bank_][k * fan_in + i] : zero;
+        return k < Hidden && i < fan_in ? v_[bank_][k * fan_in + i] : zero();
     }
     /// w_kj, the mean weight of the synapse from hidden unit k to output j.
     weight_type output_weight(std::size_t j, std::size_t k) const noexcept {
@@ -257,14 +257,14 @@ public:
     }
     /// The sigma that governs synapse kj (sigma_kj, sigma_j or sigma).
     T sigma(std::size_t j, std::size_t k) const noexcept {
-        return j < Out && k < Hidden ? sigma_[bank_][sigma_index(j, k)] : zero;
+        return j < Out && k < Hidden ? sigma_[bank_][sigma_index(j, k)] : zero();
     }
     /// The eps on synapse kj for the current trial.
     T eps(std::size_t j, std::size_t k) const noexcept {
-        return j < Out && k < Hidden ? eps_[sigma_index(j, k)] : zero;
+        return j < Out && k < Hidden ? eps_[sigma_index(j, k)] : zero();
     }
     /// y_k from the last act().
-    T hidden_output(std::size_t k) const noexcept { return k < Hidden ? y_[k] : zero; }
+    T hidden_output(std::size_t k) const noexcept { return k < Hidden ? y_[k] : zero(); }
     /// o_j from the last act().
     const action_type& action() const noexcept { return o_; }
     /// r_hat, the expected reward (0 at the start).
@@ -310,11 +310,11 @@ public:
     Status restore(const Snapshot& st) noexcept {
         if (!params_ok()) return status_ = Status::invalid_params;
         if (!finite(st.v) || !finite(st.w) || !finite(st.sigma) || !finite(st.eps) ||
-            !(st.r_hat >= zero && st.r_hat <= one)) {
+            !(st.r_hat >= zero() && st.r_hat <= one())) {
             return status_ = Status::invalid_snapshot;
         }
         for (std::size_t s = 0; s < sigma_count; ++s) {
-            if (st.sigma[s] < zero || (st.sigma[s] == zero && !(st.eps[s] == zero))) {
+            if (st.sigma[s] < zero() || (st.sigma[s] == zero() && !(st.eps[s] == zero()))) {
                 return status_ = Status::invalid_snapshot;
             }
         }
@@ -346,8 +346,9 @@ public:
 private:
     static constexpr bool guarded = tr::has_non_finite;   // floating types: check every update
     static constexpr std::size_t banks = guarded ? 2 : 1;  // ... so they keep the old values in a second bank
-    static constexpr T zero = T{};
-    static constexpr T one = tr::from_double(1.0);
+    static constexpr T zero() noexcept { return T{}; }
+    static constexpr T one_value = tr::from_double(1.0);  // a compile-time constant on every target
+    static constexpr T one() noexcept { return one_value; }
     /// The forward sums' type (and the sum behind mean_k y_k): T, or for 16-bit fixed point a
     /// 32-bit accumulator with guard bits (q4_12: Q.16).
     using Sum = typename fmt::accumulator;
@@ -395,10 +396,10 @@ private:
     Status forward(const state_type& state) noexcept {
         if (!params_ok()) return status_ = Status::invalid_params;
         for (const T& value : state) {
-            if (!(value >= zero && value <= one)) return status_ = Status::invalid_state;
+            if (!(value >= zero() && value <= one())) return status_ = Status::invalid_state;
         }
         for (std::size_t i = 0; i < In; ++i) x_[i] = state[i];
-        x_[In] = one;  // the bias input, last
+        x_[In] = one();  // the bias input, last
         const T* const v = v_[bank_].data();  // read once: a call on a slow path would force reloads
         const W* const w = w_[bank_].data();
         // hidden layer: net_k = (sum_i v_ik x_i) / I, y_k = logistic(lambda net_k)
@@ -457,7 +458,7 @@ private:
     Buffer<Hidden> y_{};
     action_type o_{};
     unsigned bank_ = 0;                   // the bank that holds the current v, w, sigma
-    T r_hat_ = zero;
+    T r_hat_ = zero();
     std::uint64_t trials_ = 0;
     bool pending_ = false;
     Dither dither_{};                     // the offsets of stochastic rounding (fixed point; empty for floating)
