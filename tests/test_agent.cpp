@@ -1,7 +1,8 @@
 // One trial of each of the six learners against the spec's equations
-// (shared/spec/ALGORITHM.md), with small dimensions and chosen values: In = 2,
-// H = 2, J = 2. Two independent truths: literal numbers computed with a separate
-// Python transcription of the spec, and the formulas written out again here.
+// (docs/ALGORITHM.md, "The equations" and "One trial"), with small dimensions and
+// chosen values: In = 2, H = 2, J = 2. Two independent truths: literal numbers
+// computed with a separate Python transcription of the spec, and the formulas
+// written out again here.
 #include <srl/srl.hpp>
 
 #include <catch2/catch.hpp>

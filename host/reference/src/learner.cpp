@@ -1,4 +1,4 @@
-// The reference learners, line by line from shared/spec/ALGORITHM.md.
+// The reference learners, line by line from docs/ALGORITHM.md ("The equations", "One trial").
 //
 // Every sum is an explicit loop in index order, never an Eigen reduction
 // (.sum(), .dot(), matrix products): Eigen's vectorised reductions reorder the

@@ -1,10 +1,10 @@
 // srl::ref — the floating-point reference: all six learners (SSRL, SURL, SNRL,
 // REINFORCE S/U/N) in double precision, written plainly from
-// shared/spec/ALGORITHM.md with Eigen's dynamic matrices. It exists to be
+// docs/ALGORITHM.md with Eigen's dynamic matrices. It exists to be
 // obviously right, not fast, and shares nothing with the core (include/srl/)
 // except the noise values a caller feeds it.
 //
-// Conventions (the spec's symbols):
+// Conventions (the symbols of docs/ALGORITHM.md, "Notation"):
 //   n inputs x_1..x_n, bias x_{n+1} = +1 last, I = n + 1; H hidden units; J outputs.
 //   V: H x I, V(k, i) = v_ik, the bias weight in the last column i = n.
 //   W: H x J, W(k, j) = w_kj.
@@ -15,7 +15,7 @@
 //   r_hat: the expected reward before the current trial.
 //
 // A trial: feed the noise (set_eps, or feed_standard_normals), act(x) -> o,
-// reward(t, o) (eq. 6), learn(r) (steps 3-9 of the spec, step 8 being "the
+// reward(t, o) (eq. 6), learn(r) (steps 3-9 of "One trial", step 8 being "the
 // caller feeds the next trial's noise"). act() refuses to run on noise that a
 // learn() has already consumed.
 //
