@@ -109,22 +109,32 @@ void print_table(const std::string& title, const std::vector<Row>& rows) {
     }
 }
 
+/// Text for a markdown table cell: '|' escaped.
+std::string cell(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '|') out += '\\';
+        out += c;
+    }
+    return out;
+}
+
 /// The documentation's table: one row per function, the bound and the measured maximum of each format.
 void print_markdown(const std::vector<Row>& a, const char* a_name, const std::vector<Row>& b, const char* b_name) {
     std::printf("| function | %s max (ulp) | %s max (ulp) | published bound |\n|---|---:|---:|---|\n", a_name, b_name);
     for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
         const std::string bound_a = bound_text(a[i].bound), bound_b = bound_text(b[i].bound);
         const std::string bound = bound_a == bound_b ? bound_a : std::string(a_name) + ": " + bound_a + "; " + b_name + ": " + bound_b;
-        std::printf("| %s | %.4f | %.4f | %s |\n", a[i].function.c_str(), a[i].max_abs / a[i].unit, b[i].max_abs / b[i].unit,
-                    bound.c_str());
+        std::printf("| %s | %.4f | %.4f | %s |\n", cell(a[i].function).c_str(), a[i].max_abs / a[i].unit,
+                    b[i].max_abs / b[i].unit, cell(bound).c_str());
     }
 }
 
 void print_markdown(const std::vector<Row>& rows) {
     std::printf("| function | domain | max (units) | published bound |\n|---|---|---:|---|\n");
     for (const Row& r : rows) {
-        std::printf("| %s | %s | %.4f | %s |\n", r.function.c_str(), r.domain.c_str(), r.max_abs / r.unit,
-                    bound_text(r.bound).c_str());
+        std::printf("| %s | %s | %.4f | %s |\n", cell(r.function).c_str(), cell(r.domain).c_str(), r.max_abs / r.unit,
+                    cell(bound_text(r.bound)).c_str());
     }
 }
 
@@ -324,7 +334,7 @@ template <class T> std::vector<Row> format_rows(const AccuracyOptions& o) {
         rows.push_back(r);
     }
     {  // the w update, stochastically rounded to the weight's format (unit: one ulp of the weight)
-        Row r{"add_mul_stochastic(w, a, b)", std::string("a in [0,1], |b| <= 1 (") + scalar_traits<Wt>::name + ")",
+        Row r{"add_mul_stochastic(w, a, b), ulp of w", std::string("a in [0,1], |b| <= 1 (") + scalar_traits<Wt>::name + ")",
               bound(fx::Bounded::add_mul_weight), Wt::frac_bits, w_ulp};
         DitherLcg d = DitherLcg::from_seed(o.seed + 3);
         for (std::uint64_t k = 0; k < o.samples; ++k) {
