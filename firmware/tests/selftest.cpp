@@ -164,7 +164,6 @@ void test_file(const char* path) {
 // The core's finiteness check on this target (on a scalar FPU it is marks += x * 0, on the
 // others the exponent-carry bits): every value kind, inf and NaN in every position.
 template <class F> bool finiteness_marks_work() {
-    using tr = srl::scalar_traits<F>;
     using lim = std::numeric_limits<F>;
     volatile F kinds[] = {F(0), -F(0), F(1), -F(2.5), lim::max(), lim::lowest(), lim::min(), lim::denorm_min()};
     F a[8] = {};
