@@ -1,16 +1,31 @@
-# Bare-metal firmware for Cortex-M0/M3/M4F/M7, run and tested under QEMU with semihosting.
-# Configure with one of the toolchain files in toolchains/ (the firmware-* presets do this).
+# Bare-metal firmware for Cortex-M0/M3/M4F/M7 and RV32IMAC/RV32IMAFC, run and tested under
+# QEMU with semihosting. Configure with one of the toolchain files in toolchains/ (the
+# firmware-* presets do this).
 #
 # No operating system, no C library, no heap: the runtime (runtime/) brings its own startup
-# code, vector table, memcpy/memset and semihosting I/O; executables link with -nostdlib
-# against libgcc only (soft-float and division helpers), so any use of malloc, free,
+# code, vector table or trap entry, memcpy/memset and semihosting I/O; executables link with
+# -nostdlib against libgcc only (soft-float and division helpers), so any use of malloc, free,
 # operator new or printf fails to link (tested below).
+#
+# What differs between the architectures: the startup file (runtime/cortex-m/, runtime/riscv/),
+# the section layout (ld/cortex-m.ld, ld/riscv.ld), the QEMU program, the one instruction of
+# a semihosting call, and what the fault test executes; the rest of the runtime is shared.
 if(NOT CMAKE_CROSSCOMPILING)
   message(FATAL_ERROR "firmware/: configure with a toolchain file from toolchains/, e.g. "
                       "cmake --preset firmware-cortex-m4f")
 endif()
 if(NOT SRL_QEMU_MACHINE)
   message(FATAL_ERROR "firmware/: SRL_QEMU_MACHINE is not set (the toolchain files in toolchains/ set it)")
+endif()
+
+if(CMAKE_SYSTEM_PROCESSOR STREQUAL "arm")
+  set(SRL_FW_ARCH cortex-m)
+  set(_qemu_program qemu-system-arm)
+elseif(CMAKE_SYSTEM_PROCESSOR STREQUAL "riscv32")
+  set(SRL_FW_ARCH riscv)
+  set(_qemu_program qemu-system-riscv32)
+else()
+  message(FATAL_ERROR "firmware/: no runtime for the processor '${CMAKE_SYSTEM_PROCESSOR}' (arm or riscv32)")
 endif()
 
 set(SRL_FW_LINKER_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/ld/${SRL_QEMU_MACHINE}.ld")
@@ -20,21 +35,33 @@ if(NOT EXISTS "${SRL_FW_LINKER_SCRIPT}")
                       "(firmware/ld has: ${_scripts})")
 endif()
 
-find_program(SRL_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
-find_program(SRL_ARM_SIZE arm-none-eabi-size REQUIRED)
+# The binutils of the compiler's own prefix (arm-none-eabi-size, riscv64-unknown-elf-size).
+get_filename_component(_compiler_name "${CMAKE_CXX_COMPILER}" NAME)
+string(REGEX REPLACE "g\\+\\+$" "" _tool_prefix "${_compiler_name}")
+find_program(SRL_QEMU_SYSTEM ${_qemu_program} REQUIRED)
+find_program(SRL_FW_SIZE ${_tool_prefix}size REQUIRED)
 set(SRL_QEMU_TIMEOUT 300 CACHE STRING "Seconds a firmware test may run under QEMU")
+# Options of every QEMU run besides the machine: the CPU model (RISC-V: which extensions), and
+# on RISC-V's virt board no boot firmware (the hart starts in machine mode at the firmware).
+set(SRL_QEMU_OPTIONS "")
+if(SRL_QEMU_CPU)
+  list(APPEND SRL_QEMU_OPTIONS -cpu "${SRL_QEMU_CPU}")
+endif()
+if(SRL_QEMU_MACHINE STREQUAL "virt")
+  list(APPEND SRL_QEMU_OPTIONS -bios none)
+endif()
 
 # ------------------------------------------------------------------ runtime
 add_library(srl_fw_runtime OBJECT
-  runtime/startup.cpp
+  runtime/${SRL_FW_ARCH}/startup.cpp
   runtime/semihost.cpp
   runtime/console.cpp
   runtime/libc.cpp)
 target_include_directories(srl_fw_runtime PUBLIC runtime/include)
 target_link_libraries(srl_fw_runtime PUBLIC srl_io)
 target_compile_features(srl_fw_runtime PUBLIC cxx_std_17)
-# -Wdouble-promotion: the FPUs are single precision (M4F) or the CPU has none (M0, M3), so an
-# unintended float -> double promotion costs a soft-float call: make it an error.
+# -Wdouble-promotion: the FPUs are single precision (M4F, RV32IMAFC) or the CPU has none (M0,
+# M3, RV32IMAC), so an unintended float -> double promotion costs a soft-float call: make it an error.
 target_compile_options(srl_fw_runtime PUBLIC -Wdouble-promotion)
 target_link_libraries(srl_fw_runtime PUBLIC srl_warnings)
 # memcpy/memset must not be recognised as loops to replace with calls to themselves.
@@ -55,10 +82,10 @@ function(srl_add_firmware name)
   target_link_libraries(${name} PRIVATE srl_fw_runtime)
   set_target_properties(${name} PROPERTIES
     SUFFIX ".elf"
-    LINK_DEPENDS "${SRL_FW_LINKER_SCRIPT};${CMAKE_CURRENT_FUNCTION_LIST_DIR}/ld/common.ld")
+    LINK_DEPENDS "${SRL_FW_LINKER_SCRIPT};${CMAKE_CURRENT_FUNCTION_LIST_DIR}/ld/${SRL_FW_ARCH}.ld;${CMAKE_CURRENT_FUNCTION_LIST_DIR}/ld/checks.ld")
   target_link_options(${name} PRIVATE "-Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map")
   add_custom_command(TARGET ${name} POST_BUILD
-    COMMAND "${SRL_ARM_SIZE}" "$<TARGET_FILE:${name}>"
+    COMMAND "${SRL_FW_SIZE}" "$<TARGET_FILE:${name}>"
     VERBATIM)
 endfunction()
 
@@ -70,9 +97,11 @@ function(srl_add_qemu_test)
   cmake_parse_arguments(ARG ""
     "NAME;TARGET;APPEND;EXPECT_EXIT;EXPECT_STDOUT_FILE;STDOUT_REGEX;STDERR_REGEX;HOST_MISSING_HINT;SAVE_STDOUT"
     "HOST_COMMAND" ${ARGN})
+  string(REPLACE ";" "|" _qemu_options "${SRL_QEMU_OPTIONS}")
   set(_defs
-    "-DQEMU=${SRL_QEMU_SYSTEM_ARM}"
+    "-DQEMU=${SRL_QEMU_SYSTEM}"
     "-DMACHINE=${SRL_QEMU_MACHINE}"
+    "-DQEMU_OPTIONS=${_qemu_options}"
     "-DELF=$<TARGET_FILE:${ARG_TARGET}>"
     "-DTIMEOUT=${SRL_QEMU_TIMEOUT}")
   foreach(_opt APPEND EXPECT_EXIT EXPECT_STDOUT_FILE STDOUT_REGEX STDERR_REGEX HOST_MISSING_HINT SAVE_STDOUT)
@@ -102,10 +131,17 @@ srl_add_firmware(fw_exit_code tests/exit_code.cpp)
 srl_add_qemu_test(NAME fw_exit_code TARGET fw_exit_code EXPECT_EXIT 42 STDERR_REGEX "exit_code: returning 42")
 
 srl_add_firmware(fw_fault tests/fault.cpp)
-srl_add_qemu_test(NAME fw_hard_fault TARGET fw_fault APPEND udf EXPECT_EXIT 100
-  STDERR_REGEX "\\*\\*\\* HardFault: pc=0x[0-9a-f]+ lr=0x[0-9a-f]+")
-srl_add_qemu_test(NAME fw_unhandled_exception TARGET fw_fault APPEND svc EXPECT_EXIT 101
-  STDERR_REGEX "\\*\\*\\* unexpected exception: ipsr=0x0000000b")
+if(SRL_FW_ARCH STREQUAL "riscv")
+  # An illegal instruction (unimp) is a fault; ecall, which nothing handles, is exception 11.
+  set(_fault_report "\\*\\*\\* fault: mcause=0x00000002 mepc=0x[0-9a-f]+ mtval=0x[0-9a-f]+")
+  set(_unexpected_report "\\*\\*\\* unexpected exception: mcause=0x0000000b")
+else()
+  # An undefined instruction (udf) escalates to HardFault; svc, which nothing handles, is exception 11.
+  set(_fault_report "\\*\\*\\* HardFault: pc=0x[0-9a-f]+ lr=0x[0-9a-f]+")
+  set(_unexpected_report "\\*\\*\\* unexpected exception: ipsr=0x0000000b")
+endif()
+srl_add_qemu_test(NAME fw_hard_fault TARGET fw_fault APPEND udf EXPECT_EXIT 100 STDERR_REGEX "${_fault_report}")
+srl_add_qemu_test(NAME fw_unhandled_exception TARGET fw_fault APPEND svc EXPECT_EXIT 101 STDERR_REGEX "${_unexpected_report}")
 
 # Heap-free by construction: these programs must fail to link. They are not part of `all`;
 # the tests build them (one at a time: they share this build tree) and expect the linker's
@@ -113,7 +149,11 @@ srl_add_qemu_test(NAME fw_unhandled_exception TARGET fw_fault APPEND svc EXPECT_
 srl_add_firmware(fw_link_malloc tests/link_malloc.cpp)
 srl_add_firmware(fw_link_new tests/link_new.cpp)
 srl_add_firmware(fw_link_malloc_libc tests/link_malloc.cpp)
-target_link_libraries(fw_link_malloc_libc PRIVATE c nosys)
+if(SRL_FW_ARCH STREQUAL "riscv")
+  target_link_libraries(fw_link_malloc_libc PRIVATE "${SRL_PICOLIBC_LIB_DIR}/libc.a")  # picolibc
+else()
+  target_link_libraries(fw_link_malloc_libc PRIVATE c nosys)  # newlib
+endif()
 set_target_properties(fw_link_malloc fw_link_new fw_link_malloc_libc PROPERTIES EXCLUDE_FROM_ALL ON)
 foreach(_case
     "fw_link_malloc|undefined reference to `malloc'"

@@ -5,8 +5,10 @@
 // Usage under QEMU:  -icount shift=0 -kernel fw_bench_<learner>_<scalar>.elf
 //                    [-append "[trials=N] [normals=N] [seed=N]"]
 //
-// What it measures (SysTick ticks, printed raw; ticks -> instructions is the caller's job):
-//   calibration  a loop of exactly 10,000 x (100 nops + subs + bne) = 1,020,000 instructions
+// What it measures (ticks of cycle_timer.hpp's counter, printed raw; ticks -> instructions is
+// the caller's job):
+//   calibration  a loop of exactly 10,000 x (100 nops + a decrement + a branch) = 1,020,000
+//                instructions
 //   trials       N trials of act() + srl::reward() + learn() on data made up front (rows
 //                of values k/10000 from the Park-Miller sequence of firmware/cmake/
 //                synthetic_csv.cmake, 128 rows used cyclically), plus the loop around them
@@ -50,7 +52,7 @@ using Learner = srl::SRL_FW_LEARNER<Scalar, SRL_FW_IN, SRL_FW_HIDDEN, SRL_FW_OUT
 constexpr const char* learner_name = SRL_FW_STRINGIFY(SRL_FW_LEARNER);
 constexpr std::size_t data_rows = 128;
 
-using srl_fw::bench::SysTick;
+using srl_fw::bench::TickCounter;
 using srl_fw::bench::TickSum;
 
 alignas(Learner) unsigned char agent_storage[sizeof(Learner)];
@@ -142,17 +144,11 @@ __attribute__((noinline)) std::uint64_t time_empty_loop(std::uint32_t n) {
     return clock.total();
 }
 
-std::uint32_t* stack_pointer() {
-    std::uint32_t* sp = nullptr;
-    asm volatile("mov %0, sp" : "=r"(sp));
-    return sp;
-}
-
 constexpr std::uint32_t paint = 0xB3B3B3B3U;
 
 // Paints the free RAM from the end of .bss to a little below this function's frame.
 __attribute__((noinline)) void paint_free_stack() {
-    for (std::uint32_t *p = _ebss, *end = stack_pointer() - 16; p < end;) {
+    for (std::uint32_t *p = _ebss, *end = srl_fw::stack_pointer() - 16; p < end;) {
         *p++ = paint;
     }
 }
@@ -232,16 +228,16 @@ int main() {
         .str(" static_ram=").dec(srl_fw::static_ram_bytes());
     emit(out, line);
 
-    SysTick::start();
+    TickCounter::start();
     {
         constexpr std::uint32_t blocks = 10000;
-        const std::uint32_t t0 = SysTick::now();
+        const std::uint32_t t0 = TickCounter::now();
         srl_fw::bench::nop_blocks(blocks);
-        const std::uint32_t t1 = SysTick::now();
-        const std::uint32_t e0 = SysTick::now();
-        const std::uint32_t e1 = SysTick::now();
+        const std::uint32_t t1 = TickCounter::now();
+        const std::uint32_t e0 = TickCounter::now();
+        const std::uint32_t e1 = TickCounter::now();
         line.str("calibration instructions=").dec(static_cast<std::uint64_t>(blocks) * (srl_fw::bench::nop_block_nops + 2U))
-            .str(" ticks=").dec(SysTick::elapsed(t0, t1)).str(" empty_ticks=").dec(SysTick::elapsed(e0, e1));
+            .str(" ticks=").dec(TickCounter::elapsed(t0, t1)).str(" empty_ticks=").dec(TickCounter::elapsed(e0, e1));
         emit(out, line);
     }
 
@@ -249,7 +245,7 @@ int main() {
     const srl::Params<Scalar> params{};
     Learner* agent = ::new (static_cast<void*>(agent_storage)) Learner(params, seed);
     paint_free_stack();
-    const std::uint32_t* const sp = stack_pointer();
+    const std::uint32_t* const sp = srl_fw::stack_pointer();
     const TrialCount count = run_trials(*agent, trials / static_cast<std::uint32_t>(data_rows));
     const auto stack = static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(sp) -
                                                 reinterpret_cast<std::uintptr_t>(lowest_touched()));

@@ -1,7 +1,8 @@
 # Runs one firmware ELF under QEMU with semihosting and checks what it did.
 # Called by the firmware CTests as: cmake -D<var>=<value>... -P qemu_test.cmake
 #
-#   QEMU, MACHINE, ELF       qemu-system-arm, its -M machine, the firmware to run (required)
+#   QEMU, MACHINE, ELF       qemu-system-arm or -riscv32, its -M machine, the firmware to run (required)
+#   QEMU_OPTIONS             further QEMU options, separated by '|' (e.g. -cpu|rv32,d=false|-bios|none)
 #   APPEND                   the semihosting command line after the program name (-append)
 #   TIMEOUT                  seconds before QEMU is stopped (default 60)
 #   EXPECT_EXIT              the exit status the firmware must end with (default 0)
@@ -29,7 +30,8 @@ if(NOT DEFINED EXPECT_EXIT)
   set(EXPECT_EXIT 0)
 endif()
 
-set(_cmd "${QEMU}" -M "${MACHINE}" -nographic -semihosting-config enable=on,target=native -kernel "${ELF}")
+string(REPLACE "|" ";" _options "${QEMU_OPTIONS}")
+set(_cmd "${QEMU}" -M "${MACHINE}" ${_options} -nographic -semihosting-config enable=on,target=native -kernel "${ELF}")
 if(DEFINED APPEND AND NOT APPEND STREQUAL "")
   list(APPEND _cmd -append "${APPEND}")
 endif()

@@ -7,4 +7,4 @@ MEMORY
     RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 16K
 }
 
-INCLUDE common.ld
+INCLUDE cortex-m.ld

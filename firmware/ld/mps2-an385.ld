@@ -13,4 +13,4 @@ MEMORY
     RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 4M
 }
 
-INCLUDE common.ld
+INCLUDE cortex-m.ld

@@ -81,12 +81,20 @@ std::size_t strlen(const char* s) {
 // C++ ABI: static objects with destructors register them here. The firmware never
 // returns from main() (it exits through semihosting), so destructors never run.
 void* __dso_handle = nullptr;
+#if defined(__ARM_EABI__)
 int __aeabi_atexit(void*, void (*)(void*), void*) { return 0; }
+#else
+int __cxa_atexit(void (*)(void*), void*, void*) { return 0; }
+#endif
 
 // A pure virtual function called through a partly built object: report and stop.
 [[noreturn]] void __cxa_pure_virtual() {
     for (;;) {
+#if defined(__riscv)
+        asm volatile("unimp");
+#else
         asm volatile("udf #0");
+#endif
     }
 }
 

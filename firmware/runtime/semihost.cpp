@@ -1,10 +1,29 @@
-// srl firmware runtime: direct Arm semihosting calls.
+// srl firmware runtime: direct semihosting calls (Arm's, and RISC-V's, which has the same operations).
 #include "srl_fw/semihost.hpp"
 
 namespace srl_fw {
 namespace semihost {
 
 std::uint32_t call(Op op, const void* arg) {
+#if defined(__riscv)
+    // a0 = operation, a1 = argument; the result comes back in a0. The call is the ebreak
+    // between two no-op shifts of the zero register, uncompressed and within one page (the
+    // sequence is 16-byte aligned), as the RISC-V semihosting specification requires.
+    register std::uint32_t a0 asm("a0") = static_cast<std::uint32_t>(op);
+    register const void* a1 asm("a1") = arg;
+    asm volatile(
+        ".balign 16\n\t"
+        ".option push\n\t"
+        ".option norvc\n\t"
+        "slli zero, zero, 0x1f\n\t"
+        "ebreak\n\t"
+        "srai zero, zero, 0x7\n\t"
+        ".option pop"
+        : "+r"(a0)
+        : "r"(a1)
+        : "memory");
+    return a0;
+#else
     std::uint32_t result = 0;
     // r0 = operation, r1 = argument; the result comes back in r0. The host reads and
     // writes target memory through r1, hence the memory clobber.
@@ -17,6 +36,7 @@ std::uint32_t call(Op op, const void* arg) {
         : "r"(static_cast<std::uint32_t>(op)), "r"(arg)
         : "r0", "r1", "memory");
     return result;
+#endif
 }
 
 void write0(const char* text) { call(Op::write0, text); }
@@ -66,7 +86,11 @@ void exit(int code) {
     // success and failure are all that can be told apart.
     call(Op::exit, reinterpret_cast<const void*>(static_cast<std::uintptr_t>(code == 0 ? application_exit : run_time_error)));
     for (;;) {
+#if defined(__riscv)
+        asm volatile("wfi");
+#else
         asm volatile("bkpt 0x00");
+#endif
     }
 }
 

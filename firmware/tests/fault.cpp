@@ -1,6 +1,8 @@
 // Firmware test: faults end the run with a report and a non-zero exit status.
-// Usage under QEMU: -append "udf" (undefined instruction: HardFault, exit 100)
-//                or -append "svc" (an exception nobody handles: exit 101).
+// Usage under QEMU: -append "udf" (an undefined instruction: a fault, exit 100; Cortex-M:
+//                                  udf, a HardFault; RISC-V: unimp, an illegal instruction)
+//                or -append "svc" (an exception nobody handles: exit 101; Cortex-M: svc,
+//                                  RISC-V: ecall).
 #include "srl_fw/console.hpp"
 
 namespace {
@@ -21,10 +23,19 @@ int main() {
     }
     if (same(cmd.arg(1), "udf")) {
         srl_fw::eprint("fault: executing an undefined instruction\n");
+#if defined(__riscv)
+        asm volatile("unimp");
+#else
         asm volatile("udf #0");
+#endif
     } else if (same(cmd.arg(1), "svc")) {
+#if defined(__riscv)
+        srl_fw::eprint("fault: calling ecall with no handler\n");
+        asm volatile("ecall");
+#else
         srl_fw::eprint("fault: calling svc 0 with no handler\n");
         asm volatile("svc #0");
+#endif
     } else {
         srl_fw::eprint("fault: unknown argument (expected 'udf' or 'svc')\n");
         return 2;

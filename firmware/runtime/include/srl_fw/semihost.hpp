@@ -1,4 +1,6 @@
-// srl firmware runtime: direct Arm semihosting calls (bkpt 0xab), no C library.
+// srl firmware runtime: direct semihosting calls, no C library. Arm semihosting (bkpt 0xab on
+// Cortex-M) and RISC-V semihosting (an ebreak marked by two no-op shifts) have the same
+// operations and parameter blocks.
 //
 // Every call traps to the debugger or emulator (QEMU with -semihosting-config enable=on).
 // On a board without a debugger attached, a semihosting call faults: these functions are
@@ -11,7 +13,7 @@
 namespace srl_fw {
 namespace semihost {
 
-// Operation numbers of the Arm semihosting specification.
+// Operation numbers of the Arm semihosting specification (RISC-V semihosting uses the same).
 enum class Op : std::uint32_t {
     open = 0x01,
     close = 0x02,
@@ -28,7 +30,7 @@ enum class Op : std::uint32_t {
 // SYS_OPEN modes (the index of the ISO C fopen() mode string).
 enum class Mode : std::uint32_t { read_binary = 1, write_binary = 5, append_binary = 9 };
 
-// The raw call: r0 = operation, r1 = argument (usually a parameter block). Returns r0.
+// The raw call: r0/a0 = operation, r1/a1 = argument (usually a parameter block). Returns r0/a0.
 std::uint32_t call(Op op, const void* arg);
 
 void write0(const char* text);   // SYS_WRITE0: NUL-terminated text to the debug console
