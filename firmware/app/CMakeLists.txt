@@ -7,6 +7,8 @@
 #   SRL_FW_SCALAR   float (default), double; a fixed-point type by its srl:: name (q16_16, ...)
 #   SRL_FW_SHAPE    <inputs>x<hidden>x<outputs>, default 6x7x6 (the paper's 6x6 network)
 #   SRL_FW_SEED     the Agent's seed
+#   SRL_FW_EXTRA_SCALARS  further scalars the app is also built for (srl_app_<scalar>), each
+#                   with the parity tests against the host
 #
 # Tests (label qemu): the firmware's trace must equal, byte for byte, the trace the host tool
 # srl_trace prints for the same learner, seed and data (host/tools/trace_main.cpp). srl_trace
@@ -22,6 +24,7 @@ set_property(CACHE SRL_FW_LEARNER PROPERTY STRINGS ${_learners})
 set(SRL_FW_SCALAR float CACHE STRING "Scalar type of the firmware app: float, double, or a fixed-point type's srl:: name")
 set(SRL_FW_SHAPE 6x7x6 CACHE STRING "Network shape of the firmware app: <inputs>x<hidden>x<outputs>")
 set(SRL_FW_SEED 1 CACHE STRING "The firmware app's Agent seed (unsigned 64-bit)")
+set(SRL_FW_EXTRA_SCALARS "" CACHE STRING "Further fixed-point scalars the firmware app is built and parity-tested for (e.g. q4_12)")
 set(SRL_FW_TRIALS 0 CACHE STRING "Rows the firmware app runs when not told (0 = the whole data set)")
 set(SRL_FW_TEST_TRIALS 20000 CACHE STRING "Rows of the generated data sets the firmware app tests run")
 set(SRL_HOST_TRACE_TOOL "" CACHE FILEPATH "Host srl_trace for the parity tests (empty: build it in <build>/host-tools)")
@@ -80,6 +83,9 @@ if(_trace_tool STREQUAL "" OR _srl_tool STREQUAL "")
   set(_host_dir "${CMAKE_BINARY_DIR}/host-tools")
   # srl_trace is compiled for the paper's shapes with float and double, plus the app's own.
   set(_trace_scalars float=float double=double "${SRL_FW_SCALAR}=${_scalar_type}")
+  foreach(_extra IN LISTS SRL_FW_EXTRA_SCALARS)
+    list(APPEND _trace_scalars "${_extra}=srl::${_extra}")
+  endforeach()
   set(_trace_shapes 3x20x3 6x7x3 6x7x6 ${SRL_FW_SHAPE})
   list(REMOVE_DUPLICATES _trace_scalars)
   list(REMOVE_DUPLICATES _trace_shapes)
@@ -149,3 +155,40 @@ if(_paper_shape MATCHES "^(3x3|6x3|6x6)$")
     set_tests_properties(fw_app_${_arm}_parity PROPERTIES FIXTURES_REQUIRED fw_dataset_${_arm})
   endforeach()
 endif()
+
+# ------------------------------------------------------------------ further scalars
+# SRL_FW_EXTRA_SCALARS: the same app (srl_app's sources and compile definitions, the scalar
+# replaced) for more scalar types in one build, each with the synthetic and the data-set
+# parity tests. Fixed-point types only (float and double are one per preset: they decide
+# the FPU).
+get_target_property(_app_sources srl_app SOURCES)
+get_target_property(_app_defs srl_app COMPILE_DEFINITIONS)
+list(FILTER _app_defs EXCLUDE REGEX "^SRL_FW_SCALAR=")
+foreach(_extra IN LISTS SRL_FW_EXTRA_SCALARS)
+  if(NOT _extra MATCHES "^[A-Za-z_][A-Za-z0-9_]*$" OR _extra STREQUAL "float" OR _extra STREQUAL "double"
+     OR _extra STREQUAL SRL_FW_SCALAR)
+    message(FATAL_ERROR "SRL_FW_EXTRA_SCALARS: '${_extra}' is not a fixed-point type name other than SRL_FW_SCALAR")
+  endif()
+  set(_app srl_app_${_extra})
+  srl_add_firmware(${_app} ${_app_sources})
+  target_link_libraries(${_app} PRIVATE srl::srl)
+  target_compile_definitions(${_app} PRIVATE ${_app_defs} "SRL_FW_SCALAR=srl::${_extra}")
+  set(_extra_args --learner ${SRL_FW_LEARNER} --scalar ${_extra} --shape ${SRL_FW_SHAPE} --seed ${SRL_FW_SEED})
+  srl_add_qemu_test(NAME fw_app_${_extra}_synthetic_parity TARGET ${_app}
+    APPEND "${_synthetic}"
+    STDOUT_REGEX "\nend trials=200 learned=200 rejected=0\n$"
+    STDERR_REGEX "srl_app: ${SRL_FW_LEARNER}<${_extra},"
+    HOST_COMMAND "${_trace_tool}" ${_extra_args} --data "${_synthetic}"
+    HOST_MISSING_HINT "${_hint}")
+  if(_paper_shape MATCHES "^(3x3|6x3|6x6)$")
+    foreach(_arm puma stanford)
+      set(_csv "${_dataset_dir}/${_arm}-${_paper_shape}-run0.csv")
+      srl_add_qemu_test(NAME fw_app_${_extra}_${_arm}_parity TARGET ${_app}
+        APPEND "${_csv}"
+        STDOUT_REGEX "\nend trials=${SRL_FW_TEST_TRIALS} learned=${SRL_FW_TEST_TRIALS} rejected=0\n$"
+        HOST_COMMAND "${_trace_tool}" ${_extra_args} --data "${_csv}"
+        HOST_MISSING_HINT "${_hint}")
+      set_tests_properties(fw_app_${_extra}_${_arm}_parity PROPERTIES FIXTURES_REQUIRED fw_dataset_${_arm})
+    endforeach()
+  endif()
+endforeach()
