@@ -49,6 +49,12 @@ add_test(NAME cross:arm_fixed_no_float_and_m4_core
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cross/check_arm.cmake)
 set_tests_properties(cross:arm_fixed_no_float_and_m4_core PROPERTIES
   LABELS cross TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SRL_SKIP:")
+# riscv64-unknown-elf: the same on RV32IMAC, and no multiply helper there (the M extension).
+add_test(NAME cross:riscv_fixed_no_float_no_multiply_helper
+  COMMAND ${CMAKE_COMMAND} -DSRL_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cross/check_riscv.cmake)
+set_tests_properties(cross:riscv_fixed_no_float_no_multiply_helper PROPERTIES
+  LABELS cross TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SRL_SKIP:")
 if(TARGET srl_cli)
   # `srl accuracy` prints the q4_12 table, its logistic row swept over all 65536 inputs.
   add_test(NAME cli:accuracy_q4_12 COMMAND srl_cli accuracy --format q4_12 --samples 2000 --draws 2000)

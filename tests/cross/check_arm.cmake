@@ -33,55 +33,12 @@ set(_warnings -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -
 set(_common -std=c++17 -fno-exceptions -fno-rtti ${_warnings} "-I${SRL_SOURCE_DIR}/include")
 set(_m0 -mcpu=cortex-m0 -mthumb -mfloat-abi=soft -O2)
 
-# Compiles SRC into OBJ with the given flags; fails the test with the compiler's output.
-function(srl_cross_compile src obj)
-  execute_process(COMMAND "${SRL_ARM_CXX}" ${ARGN} -c "${src}" -o "${obj}"
-    RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _out)
-  if(NOT _rc EQUAL 0)
-    string(REPLACE ";" " " _flags "${ARGN}")
-    message(FATAL_ERROR "check_arm: compiling ${src} failed (arm-none-eabi-g++ ${_flags}):\n${_out}")
-  endif()
-endfunction()
-
-# Sets OUT_VAR to the symbols of OBJ (defined or referenced) that betray floating point.
-function(srl_float_symbols obj out_var)
-  execute_process(COMMAND "${SRL_ARM_NM}" "${obj}" RESULT_VARIABLE _rc OUTPUT_VARIABLE _syms ERROR_VARIABLE _err)
-  if(NOT _rc EQUAL 0)
-    message(FATAL_ERROR "check_arm: arm-none-eabi-nm ${obj} failed: ${_err}")
-  endif()
-  set(_patterns
-    "^__aeabi_[fd][a-z0-9]+$"                          # EABI single/double helpers: fadd, dmul, fcmplt, d2iz, f2d ...
-    "^__aeabi_u?[il]2[fd]$"                            # integer to float/double: i2f, ui2d, l2f, ul2d
-    "^__(add|sub|mul|div|neg)[sdt]f[23]$"              # libgcc's soft-float arithmetic
-    "^__(eq|ne|lt|le|gt|ge|un|cmp)[sdt]f2$"            # libgcc's soft-float comparisons
-    "^__float(un)?[sdt]i[sdt]f$"                        # libgcc's int -> float
-    "^__fix(uns)?[sdt]f[sdt]i$"                         # libgcc's float -> int
-    "^__(extend|trunc)[sdt]f[sdt]f2$"                   # libgcc's float <-> double
-    "^(exp|exp2|expm1|log|log2|log10|log1p|pow|sqrt|cbrt|sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|floor|ceil|round|lround|llround|trunc|fabs|fmod|remainder|ldexp|frexp|modf|scalbn|hypot|erf|erfc|lgamma|tgamma|nearbyint|rint|lrint|fmin|fmax|fma|copysign)[fl]?$"
-    "^_ZN3srl8ziggurat(6tables|12float_tables)"        # the core's double tables in the image
-  )
-  string(REPLACE "\n" ";" _lines "${_syms}")
-  set(_found "")
-  foreach(_line IN LISTS _lines)
-    string(REGEX REPLACE "^.* " "" _name "${_line}")  # nm: [value] type name
-    if(_name STREQUAL "")
-      continue()
-    endif()
-    foreach(_p IN LISTS _patterns)
-      if(_name MATCHES "${_p}")
-        list(APPEND _found "${_name}")
-        break()
-      endif()
-    endforeach()
-  endforeach()
-  list(REMOVE_DUPLICATES _found)
-  set(${out_var} "${_found}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/symbols.cmake")
 
 # ---- 1. the fixed-point learners on a Cortex-M0: no floating point at all
 set(_obj "${WORK_DIR}/fixed_agent_m0.o")
-srl_cross_compile("${_src}/fixed_agent_m0.cpp" "${_obj}" ${_common} ${_m0})
-srl_float_symbols("${_obj}" _bad)
+srl_cross_compile(check_arm "${SRL_ARM_CXX}" "${_src}/fixed_agent_m0.cpp" "${_obj}" ${_common} ${_m0})
+srl_cross_symbols(check_arm "${SRL_ARM_NM}" "${_obj}" _bad ${SRL_FLOAT_SYMBOL_PATTERNS})
 if(_bad)
   string(REPLACE ";" ", " _bad "${_bad}")
   message(FATAL_ERROR "check_arm: FAILED: the fixed-point learners use floating point on a Cortex-M0: ${_bad}")
@@ -91,8 +48,8 @@ message(STATUS "check_arm: Agent<q16_16> and Agent<q4_12> (six learners, three s
 
 # ---- 2. the detector catches a deliberately float-using translation unit
 set(_ctl "${WORK_DIR}/uses_float.o")
-srl_cross_compile("${_src}/uses_float.cpp" "${_ctl}" ${_common} ${_m0})
-srl_float_symbols("${_ctl}" _caught)
+srl_cross_compile(check_arm "${SRL_ARM_CXX}" "${_src}/uses_float.cpp" "${_ctl}" ${_common} ${_m0})
+srl_cross_symbols(check_arm "${SRL_ARM_NM}" "${_ctl}" _caught ${SRL_FLOAT_SYMBOL_PATTERNS})
 foreach(_must __aeabi_fmul __aeabi_dmul __aeabi_i2d expf)
   if(NOT _must IN_LIST _caught)
     message(FATAL_ERROR "check_arm: FAILED: the detector missed ${_must} in uses_float.cpp "
@@ -103,5 +60,5 @@ string(REPLACE ";" ", " _caught_text "${_caught}")
 message(STATUS "check_arm: negative control caught: ${_caught_text}")
 
 # ---- 3. the float core compiles for a Cortex-M4 (issue #2)
-srl_cross_compile("${_src}/float_core_m4.cpp" "${WORK_DIR}/float_core_m4.o" ${_common} -mcpu=cortex-m4)
+srl_cross_compile(check_arm "${SRL_ARM_CXX}" "${_src}/float_core_m4.cpp" "${WORK_DIR}/float_core_m4.o" ${_common} -mcpu=cortex-m4)
 message(STATUS "check_arm: Agent<float> (six learners) compiles for cortex-m4 -fno-exceptions -fno-rtti")

@@ -1,7 +1,7 @@
-// Cross-check translation unit (tests/cross/check_arm.cmake): the six learners in
-// srl::q16_16 and srl::q4_12, compiled for a Cortex-M0 (no FPU, soft-float ABI).
-// The object must reference no soft-float helper and no libm function: act() and
-// learn() (and construction, the reward and the sampler) are integer code.
+// Cross-check translation unit (tests/cross/check_arm.cmake, check_riscv.cmake): the six
+// learners in srl::q16_16 and srl::q4_12, compiled for a Cortex-M0 (no FPU, soft-float ABI)
+// and for RV32IMAC. The object must reference no soft-float helper and no libm function:
+// act() and learn() (and construction, the reward and the sampler) are integer code.
 #include <srl/fixed.hpp>
 #include <srl/srl.hpp>
 
