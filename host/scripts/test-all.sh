@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # README command 2: install what is missing (Debian packages), then run every test:
 # the host suite in Debug and under AddressSanitizer + UndefinedBehaviorSanitizer,
-# the firmware under QEMU for every Cortex-M preset, and the bounded fuzz run.
+# the firmware under QEMU for every firmware preset (Cortex-M, RISC-V), and the bounded fuzz run.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 cd "$root"
