@@ -43,13 +43,15 @@ find_program(SRL_FW_SIZE ${_tool_prefix}size REQUIRED)
 set(SRL_QEMU_TIMEOUT 300 CACHE STRING "Seconds a firmware test may run under QEMU")
 # Options of every QEMU run besides the machine: the CPU model (RISC-V: which extensions), and
 # on RISC-V's virt board no boot firmware (the hart starts in machine mode at the firmware).
-set(SRL_QEMU_OPTIONS "")
+# Cached (internal) for host/scripts/footprint.sh, which runs the build tree's firmware too.
+set(_qemu_options "")
 if(SRL_QEMU_CPU)
-  list(APPEND SRL_QEMU_OPTIONS -cpu "${SRL_QEMU_CPU}")
+  list(APPEND _qemu_options -cpu "${SRL_QEMU_CPU}")
 endif()
 if(SRL_QEMU_MACHINE STREQUAL "virt")
-  list(APPEND SRL_QEMU_OPTIONS -bios none)
+  list(APPEND _qemu_options -bios none)
 endif()
+set(SRL_QEMU_OPTIONS "${_qemu_options}" CACHE INTERNAL "QEMU options besides -M")
 
 # ------------------------------------------------------------------ runtime
 add_library(srl_fw_runtime OBJECT

@@ -1,17 +1,18 @@
 #!/usr/bin/env python3
-"""Footprint and cost of the srl firmware on the four Cortex-M targets, as a Markdown report.
+"""Footprint and cost of the srl firmware on the Cortex-M and RISC-V targets, as a Markdown report.
 
 Run through host/scripts/footprint.sh (which checks the tools). For every target and
 scalar type in TARGETS it builds, in <build-dir>/<cpu>, the example application
 (firmware/app) for that learner and scalar, and the benchmark firmware (firmware/bench),
 then
-  - reads the app ELF's sections (arm-none-eabi-objdump -h): flash and static RAM,
-    and the size of its static Agent object (arm-none-eabi-nm -S, agent_storage);
+  - reads the app ELF's sections (<prefix>objdump -h, the target's binutils): flash and
+    static RAM, and the size of its static Agent object (<prefix>nm -S, agent_storage);
   - runs the app under QEMU on its built-in synthetic data set: the stack peak the
     runtime's stack painting saw;
-  - runs the benchmark under QEMU with -icount shift=0: SysTick ticks of a calibration
-    loop, of N trials, of N forward passes and of N Gaussian draws, and the stack the
-    trials used; ticks become instructions as 1e9 / f_SysTick instructions per tick.
+  - runs the benchmark under QEMU with -icount shift=0: ticks (Cortex-M: SysTick; RISC-V:
+    instret) of a calibration loop, of N trials, of N forward passes and of N Gaussian
+    draws, and the stack the trials used; ticks become instructions as 1e9 / f instructions
+    per tick.
 A benchmark, not a test; it fails (exit 1) only when something cannot be built or run, or
 when the calibration loop does not read as its known instruction count.
 Standard library only; run with /usr/bin/python3.
@@ -30,6 +31,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 # FPGA images) and HCLK_FRQ of hw/arm/nrf51_soc.c. The calibration loop checks these.
 MPS2_HZ = 25_000_000
 MICROBIT_HZ = 16_000_000
+# RISC-V's instret counter follows QEMU's virtual time under -icount: one tick per ns, i.e.
+# per instruction at shift=0 (a "clock" of 1e9 ticks per second in the formula above).
+INSTRET_HZ = 1_000_000_000
 ICOUNT_SHIFT = 0  # -icount shift=0: 2^0 ns of virtual time per instruction
 
 OTHER_LEARNERS = ["SURL", "SNRL", "ReinforceS", "ReinforceU", "ReinforceN"]
@@ -40,6 +44,9 @@ TARGETS = [
     ("Cortex-M4F", "m4f", "mps2-an386", MPS2_HZ,
      ["SSRL:float", "SSRL:q16_16"] + [f"{l}:float" for l in OTHER_LEARNERS]),
     ("Cortex-M7", "m7", "mps2-an500", MPS2_HZ, ["SSRL:float", "SSRL:double", "SSRL:q16_16"]),
+    # name, toolchain (toolchains/<cpu>.cmake), ...
+    ("RV32IMAC", "rv32imac", "virt", INSTRET_HZ, ["SSRL:q16_16", "SSRL:q4_12", "SSRL:float"]),
+    ("RV32IMAFC", "rv32imafc", "virt", INSTRET_HZ, ["SSRL:float"]),
 ]
 # Also built with -O2 (CMake Release with -O2 instead of -O3): what the optimisation level costs.
 O2_VARIANTS = {"m0": ["SSRL:q16_16", "SSRL:q4_12"], "m4f": ["SSRL:float", "SSRL:q16_16"]}
@@ -50,6 +57,22 @@ FLASH_LIMIT = 32 * 1024     # bytes, the whole example
 TRIAL_LIMITS = {("m4f", "float"): 4000, ("m0", "q4_12"): 12000}  # instructions per trial
 
 CALIBRATION_TOLERANCE_TICKS = 1
+# ... or this many instructions, when a tick is a single instruction (the call into the loop
+# and its return lie between the two readings).
+CALIBRATION_TOLERANCE_INSTRUCTIONS = 16
+
+
+def is_riscv(cpu):
+    return cpu.startswith("rv")
+
+
+def binutil(cpu, tool):
+    """The target's binutils program (objdump, nm, ...)."""
+    return ("riscv64-unknown-elf-" if is_riscv(cpu) else "arm-none-eabi-") + tool
+
+
+def toolchain_file(cpu):
+    return os.path.join(ROOT, "toolchains", f"{cpu}.cmake" if is_riscv(cpu) else f"cortex-{cpu}.cmake")
 
 
 def fail(message):
@@ -72,16 +95,16 @@ def build(build_dir, cpu, variants, jobs, o2=False):
     build_type = ["-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG"] if o2 else \
         ["-DCMAKE_BUILD_TYPE=MinSizeRel"]  # as the firmware presets
     run(["cmake", "-S", ROOT, "-B", tree, "-G", "Ninja",
-         f"-DCMAKE_TOOLCHAIN_FILE={ROOT}/toolchains/cortex-{cpu}.cmake", *build_type,
+         f"-DCMAKE_TOOLCHAIN_FILE={toolchain_file(cpu)}", *build_type,
          "-DSRL_BUILD_FIRMWARE=ON", "-DSRL_FW_BENCH=ON",
          f"-DSRL_FW_BENCH_VARIANTS={';'.join(variants)}"])
     run(["cmake", "--build", tree, "--target", "fw_bench_all", "--parallel", str(jobs)])
     return tree
 
 
-def sections(elf):
+def sections(cpu, elf):
     """(flash bytes, static RAM bytes) from the allocated sections of `elf`."""
-    out = run(["arm-none-eabi-objdump", "-h", elf]).stdout.splitlines()
+    out = run([binutil(cpu, "objdump"), "-h", elf]).stdout.splitlines()
     flash = ram = 0
     for i, line in enumerate(out):
         m = re.match(r"\s*\d+\s+(\S+)\s+([0-9a-f]+)\s+([0-9a-f]+)\s+([0-9a-f]+)\s", line)
@@ -90,24 +113,37 @@ def sections(elf):
         flags = out[i + 1]
         if "ALLOC" not in flags:
             continue
-        size, vma, lma = (int(m.group(k), 16) for k in (2, 3, 4))
-        if vma >= 0x20000000:
-            ram += size             # .data, .bss
-        if "LOAD" in flags and lma < 0x20000000:
+        size = int(m.group(2), 16)
+        if "READONLY" not in flags:
+            ram += size             # .data, .bss (and the small data on RISC-V)
+        if "LOAD" in flags:
             flash += size           # vectors, code + read-only data, .data's initial values
     return flash, ram
 
 
-def symbol_size(elf, name):
-    for line in run(["arm-none-eabi-nm", "-S", "-C", elf]).stdout.splitlines():
+def symbol_size(cpu, elf, name):
+    for line in run([binutil(cpu, "nm"), "-S", "-C", elf]).stdout.splitlines():
         parts = line.split()
         if len(parts) >= 4 and re.search(rf"(^|::){re.escape(name)}$", " ".join(parts[3:])):
             return int(parts[1], 16)
     fail(f"no symbol {name} in {elf}")
 
 
-def qemu(machine, elf, icount, append=None):
-    cmd = ["qemu-system-arm", "-M", machine, "-nographic", "-semihosting-config", "enable=on,target=native"]
+def cached(tree, name):
+    """A variable of the build tree's CMakeCache.txt."""
+    with open(os.path.join(tree, "CMakeCache.txt")) as f:
+        for line in f:
+            m = re.match(rf"{re.escape(name)}:[A-Z]+=(.*)$", line.rstrip("\n"))
+            if m:
+                return m.group(1)
+    fail(f"{tree}: no {name} in CMakeCache.txt")
+
+
+def qemu(tree, machine, elf, icount, append=None):
+    # The build tree's QEMU program and options (firmware/CMakeLists.txt: SRL_QEMU_SYSTEM, SRL_QEMU_OPTIONS).
+    options = [o for o in cached(tree, "SRL_QEMU_OPTIONS").split(";") if o]
+    cmd = [cached(tree, "SRL_QEMU_SYSTEM"), "-M", machine, *options, "-nographic",
+           "-semihosting-config", "enable=on,target=native"]
     if icount:
         cmd += ["-icount", f"shift={ICOUNT_SHIFT},align=off"]
     cmd += ["-kernel", elf]
@@ -129,10 +165,10 @@ def measure(tree, cpu, machine, hz, variant):
     app = os.path.join(bench_dir, f"fw_bench_app_{learner}_{scalar}.elf")
     bench = os.path.join(bench_dir, f"fw_bench_{learner}_{scalar}.elf")
     r = {"cpu": cpu, "learner": learner, "scalar": scalar}
-    r["flash"], r["ram"] = sections(app)
-    r["agent"] = symbol_size(app, "agent_storage")
+    r["flash"], r["ram"] = sections(cpu, app)
+    r["agent"] = symbol_size(cpu, app, "agent_storage")
 
-    p = qemu(machine, app, icount=False)
+    p = qemu(tree, machine, app, icount=False)
     m = re.search(r"(\d+) trials; Agent (\d+) B, static RAM (\d+) B, stack peak (\d+) B", p.stderr)
     if not m:
         fail(f"{app}: no summary line on standard error:\n{p.stderr}")
@@ -141,15 +177,16 @@ def measure(tree, cpu, machine, hz, variant):
         fail(f"{app}: sizeof(Agent) {agent} / static RAM {static_ram} from the firmware disagree with "
              f"the ELF ({r['agent']} / {r['ram']})")
 
-    p = qemu(machine, bench, icount=True)
+    p = qemu(tree, machine, bench, icount=True)
     instr_per_tick = 1e9 / hz / (1 << ICOUNT_SHIFT)
     cal = fields(p.stdout, "calibration")
     expected, ticks = int(cal["instructions"]), int(cal["ticks"])
     r["cal_expected"], r["cal_measured"] = expected, ticks * instr_per_tick
-    if abs(r["cal_measured"] - expected) > CALIBRATION_TOLERANCE_TICKS * instr_per_tick:
-        fail(f"{bench} on {machine}: the calibration loop of {expected} instructions read as {ticks} SysTick "
+    if abs(r["cal_measured"] - expected) > max(CALIBRATION_TOLERANCE_TICKS * instr_per_tick,
+                                               CALIBRATION_TOLERANCE_INSTRUCTIONS):
+        fail(f"{bench} on {machine}: the calibration loop of {expected} instructions read as {ticks} "
              f"ticks = {r['cal_measured']:.0f} instructions at {instr_per_tick} instructions per tick: "
-             "the tick-to-instruction conversion (SysTick clock or -icount) is not what this script assumes")
+             "the tick-to-instruction conversion (counter clock or -icount) is not what this script assumes")
     sizes = fields(p.stdout, "sizes")
     r["snapshot"] = int(sizes["snapshot"])
     if int(sizes["agent"]) != r["agent"]:
@@ -184,7 +221,7 @@ def scalar_label(r):
     s, cpu = r["scalar"], r["cpu"]
     if s not in ("float", "double"):
         return s
-    hardware = cpu == "m7" or (cpu == "m4f" and s == "float")  # fpv5-d16 / fpv4-sp-d16
+    hardware = cpu == "m7" or (cpu in ("m4f", "rv32imafc") and s == "float")  # fpv5-d16 / fpv4-sp-d16 / F
     return f"{s} ({'FPU' if hardware else 'soft'})"
 
 
@@ -231,8 +268,10 @@ def report(results, o2_results, names, machines, elapsed):
     L = []
     L.append("# srl firmware: footprint and cost per trial (measured)")
     L.append("")
+    riscv = any(is_riscv(r["cpu"]) for r in results)
+    riscv_tools = (f"{version(['riscv64-unknown-elf-g++', '--version'])}, " if riscv else "")
     L.append(f"Generated by `host/scripts/footprint.sh` on {datetime.date.today().isoformat()} "
-             f"(commit {commit}, {elapsed:.0f} s): {version(['arm-none-eabi-g++', '--version'])}, "
+             f"(commit {commit}, {elapsed:.0f} s): {version(['arm-none-eabi-g++', '--version'])}, {riscv_tools}"
              f"{version(['qemu-system-arm', '--version'])}; build type MinSizeRel (`-Os`, as the firmware presets), "
              f"shape {shape} (the paper's 6x6 network: 6 inputs, 7 hidden units, 6 outputs), default `srl::Params`.")
     L.append("")
@@ -307,16 +346,41 @@ def report(results, o2_results, names, machines, elapsed):
                  f"(the same integer ziggurat; its fast path is one word, one compare, the four-`muls` product "
                  f"and one rounding to the format).")
         L.append("")
+    rv_a, rv_b, rv_f = get("rv32imac", "q16_16"), get("rv32imac", "q4_12"), get("rv32imafc", "float")
+    m3_a, m3_b = get("m3", "q16_16"), get("m3", "q4_12")
+    if rv_a and rv_b and m3_a and m3_b:
+        L.append("## RISC-V against Cortex-M")
+        L.append("")
+        text = (f"On the RV32IMAC (no FPU; the M extension forms a 32 x 32 -> 64-bit product with `mul` and "
+                f"`mulh`, so srl uses the native product there, `SRL_NO_LONG_MULTIPLY` = 0), q16_16 takes "
+                f"{rv_a['per_trial']:,.0f} instructions per trial ({rv_a['per_act']:,.0f} in act()) and q4_12 "
+                f"{rv_b['per_trial']:,.0f} ({rv_b['per_act']:,.0f}), against {m3_a['per_trial']:,.0f} and "
+                f"{m3_b['per_trial']:,.0f} on the Cortex-M3 (`smull`). The Agent is the same size on both "
+                f"({rv_a['agent']:,} B and {rv_b['agent']:,} B); flash is {rv_a['flash']:,} B and "
+                f"{rv_b['flash']:,} B against {m3_a['flash']:,} B and {m3_b['flash']:,} B.")
+        rv_s = get("rv32imac", "float")
+        if rv_s:
+            text += f" Float in software (libgcc) costs {rv_s['per_trial']:,.0f} instructions per trial there."
+        if rv_f:
+            text += (f" On the RV32IMAFC (single-precision F extension) float takes {rv_f['per_trial']:,.0f} "
+                     f"({rv_f['per_act']:,.0f} in act())")
+            f4 = get("m4f", "float")
+            text += f", against {f4['per_trial']:,.0f} on the Cortex-M4F." if f4 else "."
+        L.append(text)
+        L.append("")
     L.append("## How these were measured")
     L.append("")
     L.append("- **Flash, static RAM**: the allocated sections of the example application's ELF "
              "(`arm-none-eabi-objdump -h`): flash = vector table + `.text` (code and read-only data) + "
-             "`.ARM.exidx` + the initial values of `.data`; static RAM = `.data` + `.bss`. The ELF is "
+             "`.ARM.exidx` + the initial values of `.data`; static RAM = `.data` + `.bss` (RISC-V: "
+             "`riscv64-unknown-elf-objdump -h`, no `.ARM.exidx`, the small data `.sdata`/`.sbss` within "
+             "`.data`/`.bss`). The ELF is "
              "firmware/app built for that learner and scalar (`fw_bench_app_<learner>_<scalar>`, srl_app's "
              "sources and compile definitions; for the preset's own choice it is byte-identical to srl_app). "
              "It includes the semihosting runtime, the CSV parser (soft double on every target but the M7) "
              "and the trace printer, not only the learner.")
-    L.append("- **Agent**: `sizeof(Agent)`, the size of the app's static `agent_storage` (`arm-none-eabi-nm -S`), "
+    L.append("- **Agent**: `sizeof(Agent)`, the size of the app's static `agent_storage` (`arm-none-eabi-nm -S`, "
+             "`riscv64-unknown-elf-nm -S`), "
              "also printed by the firmware; **Agent::Snapshot** is what `snapshot()`/`restore()` hold: "
              "weights, sigmas, this trial's noise, r_hat and the generator.")
     L.append("- **Stack, app**: the deepest stack the example application used over a run of its built-in "
@@ -325,7 +389,8 @@ def report(results, o2_results, names, machines, elapsed):
              "file buffers 2 x 256 B). **Stack, trial**: the benchmark repaints the free RAM and reports the "
              "deepest stack that act() + reward() + learn() reached below the caller's frame. Both are the "
              "peaks of these runs (no recursion in the learner, so the path is the same on every trial).")
-    cal = ", ".join(f"{machines[cpu]} {next(r['cal_measured'] for r in results if r['cpu'] == cpu):,.0f}"
+    cal = ", ".join(f"{machines[cpu] + (f' ({names[cpu]})' if is_riscv(cpu) else '')} "
+                    f"{next(r['cal_measured'] for r in results if r['cpu'] == cpu):,.0f}"
                     for cpu in names if any(r["cpu"] == cpu for r in results))
     L.append(f"- **Instructions**: QEMU runs the benchmark firmware (firmware/bench) with `-icount shift=0`, so "
              "virtual time advances exactly 1 ns per executed guest instruction, and the firmware reads the "
@@ -333,8 +398,10 @@ def report(results, o2_results, names, machines, elapsed):
              "boards and 16 MHz on the micro:bit) before and after the code under test: instructions = ticks x "
              "1e9 / f, i.e. 40 per tick on MPS2 and 62.5 on the micro:bit, to +-1 tick per reading. The DWT "
              "cycle counter is no use: QEMU 7.2 does not implement the DWT (DWT_CTRL and DWT_CYCCNT read 0 "
-             "even with DEMCR.TRCENA set), and the M0 has none. Check: a loop of exactly 10,000 x (100 `nop` "
-             f"+ `subs` + `bne`) = 1,020,000 instructions reads as {cal} instructions.")
+             "even with DEMCR.TRCENA set), and the M0 has none. On RISC-V the firmware reads the `instret` "
+             "counter (`rdinstret`), which QEMU derives from the same virtual time under `-icount`: one tick per "
+             "instruction, exact. Check: a loop of exactly 10,000 x (100 `nop` + `subs` + `bne`; RISC-V: "
+             f"`addi` + `bnez`) = 1,020,000 instructions reads as {cal} instructions.")
     L.append(f"- **Per trial**: {results[0]['trials']:,} trials of `act()` + `srl::reward()` + `learn()` (the "
              "app's loop without the CSV parsing and trace printing) over 128 rows of the synthetic data "
              "(values k/10000 of the Park-Miller sequence of firmware/cmake/synthetic_csv.cmake, seed 12345) "
