@@ -27,7 +27,8 @@ namespace bench {
 class Instret {
    public:
     static void start() {}
-    static std::uint32_t now() {
+    // Inlined: one instruction per reading (-Os would call it).
+    [[gnu::always_inline]] static std::uint32_t now() {
         std::uint32_t v = 0;
         asm volatile(
             ".option push\n\t"

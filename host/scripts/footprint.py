@@ -57,8 +57,8 @@ FLASH_LIMIT = 32 * 1024     # bytes, the whole example
 TRIAL_LIMITS = {("m4f", "float"): 4000, ("m0", "q4_12"): 12000}  # instructions per trial
 
 CALIBRATION_TOLERANCE_TICKS = 1
-# ... or this many instructions, when a tick is a single instruction (the call into the loop
-# and its return lie between the two readings).
+# ... or this many instructions, when a tick is one instruction: between the two readings lie
+# the loop's argument, the call, the return and one of the readings (5 on RISC-V at -Os).
 CALIBRATION_TOLERANCE_INSTRUCTIONS = 16
 
 
@@ -401,7 +401,9 @@ def report(results, o2_results, names, machines, elapsed):
              "even with DEMCR.TRCENA set), and the M0 has none. On RISC-V the firmware reads the `instret` "
              "counter (`rdinstret`), which QEMU derives from the same virtual time under `-icount`: one tick per "
              "instruction, exact. Check: a loop of exactly 10,000 x (100 `nop` + `subs` + `bne`; RISC-V: "
-             f"`addi` + `bnez`) = 1,020,000 instructions reads as {cal} instructions.")
+             f"`addi` + `bnez`) = 1,020,000 instructions reads as {cal} instructions"
+             + (" (on RISC-V the count is exact: the excess is the loop's argument, call and return, and one "
+                "of the two readings)." if riscv else "."))
     L.append(f"- **Per trial**: {results[0]['trials']:,} trials of `act()` + `srl::reward()` + `learn()` (the "
              "app's loop without the CSV parsing and trace printing) over 128 rows of the synthetic data "
              "(values k/10000 of the Park-Miller sequence of firmware/cmake/synthetic_csv.cmake, seed 12345) "
