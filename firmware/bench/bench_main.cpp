@@ -41,7 +41,7 @@
 #define SRL_FW_STRINGIFY(x) SRL_FW_STRINGIFY2(x)
 
 extern "C" {
-extern std::uint32_t _ebss[];  // end of .bss: the lowest address the stack may reach (common.ld)
+extern std::uint32_t _ebss[];  // end of .bss: the lowest address the stack may reach (cortex-m.ld, riscv.ld)
 }
 
 namespace {

@@ -1,6 +1,6 @@
 // srl firmware runtime: the few C library and C++ ABI functions the compiler itself may
 // call. The firmware links no C library (-nostdlib, libgcc only), so nothing else exists:
-// in particular there is no malloc, free, operator new or printf (see firmware/ld/common.ld).
+// in particular there is no malloc, free, operator new or printf (see firmware/ld/checks.ld).
 //
 // Compiled with -fno-tree-loop-distribute-patterns so that these loops are not turned
 // back into calls to themselves.
