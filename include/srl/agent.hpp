@@ -418,12 +418,11 @@ private:
         for (std::size_t j = 0; j < Out; ++j) {
             Sum sum{};
             SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) {
-                const T eps = eps_[sigma_index(j, k)];
                 if constexpr (narrow) {
                     // w + eps exact in 32 bits (no saturation before the product), the exact product floored to Q.(F + G)
-                    sum += fx::mul_floor<Sum>(y_[k], fx::add_exact<typename fmt::wide>(w[j * Hidden + k], eps));
+                    sum += fx::mul_floor<Sum>(y_[k], fx::add_exact<typename fmt::wide>(w[j * Hidden + k], eps_[sigma_index(j, k)]));
                 } else {
-                    sum += y_[k] * (w[j * Hidden + k] + eps);
+                    sum += y_[k] * (w[j * Hidden + k] + eps_[sigma_index(j, k)]);
                 }
             }
             o_[j] = tr::logistic(params_.lambda * narrow_mean(sum, Hidden));
