@@ -5,7 +5,6 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# (sub-libraries are added below by their own issues)
 add_subdirectory(data)  # srl_host_data: kinematics, data sets, CSV
 add_subdirectory(experiment)  # srl_host_experiment: the replication grid, parts, outputs
 add_subdirectory(reference)  # srl_reference: the double-precision Eigen reference (srl::ref)
@@ -17,21 +16,35 @@ if(SRL_BUILD_HOST)
 endif()
 
 # srl_trace: the host half of the firmware's host-vs-target parity test (firmware/app). It
-# shares the parser and trace loop of the firmware (io/include/srl_io). Each scalar
-# name/C++ type pair and each <in>x<hidden>x<out> shape listed here is compiled in.
+# shares the parser and trace loop of the firmware (io/include/srl_io). Every learner of the
+# registry is compiled in, with each scalar name/C++ type pair and each <in>x<hidden>x<out>
+# shape listed here (empty: the registry's scalars and shapes, cmake/registry.cmake).
 if(SRL_BUILD_HOST)
-  set(SRL_TRACE_SCALARS "float=float;double=double;q16_16=srl::q16_16;q4_12=srl::q4_12" CACHE STRING
-      "srl_trace scalar types, as name=C++ type (e.g. q16_16=srl::q16_16)")
-  set(SRL_TRACE_SHAPES "3x20x3;6x7x3;6x7x6" CACHE STRING "srl_trace network shapes, <in>x<hidden>x<out>")
+  include("${PROJECT_SOURCE_DIR}/cmake/registry.cmake")
+  set(SRL_TRACE_SCALARS "" CACHE STRING
+      "srl_trace scalar types, as name=C++ type (e.g. q16_16=srl::q16_16; empty: every scalar of scalars.def)")
+  set(SRL_TRACE_SHAPES "" CACHE STRING
+      "srl_trace network shapes, <in>x<hidden>x<out> (empty: the shapes of datasets.def)")
+  set(_trace_scalars ${SRL_TRACE_SCALARS})
+  if(NOT _trace_scalars)
+    srl_registry_scalars(_names TYPES _types)
+    foreach(_name _type IN ZIP_LISTS _names _types)
+      list(APPEND _trace_scalars "${_name}=${_type}")
+    endforeach()
+  endif()
+  set(_trace_shapes ${SRL_TRACE_SHAPES})
+  if(NOT _trace_shapes)
+    srl_registry_shapes(_trace_shapes)
+  endif()
   set(_scalars "")
-  foreach(_s IN LISTS SRL_TRACE_SCALARS)
+  foreach(_s IN LISTS _trace_scalars)
     if(NOT _s MATCHES "^([A-Za-z_][A-Za-z0-9_]*)=(.+)$")
       message(FATAL_ERROR "SRL_TRACE_SCALARS: '${_s}' is not name=type")
     endif()
     string(APPEND _scalars "X(${CMAKE_MATCH_1},${CMAKE_MATCH_2})")
   endforeach()
   set(_shapes "")
-  foreach(_s IN LISTS SRL_TRACE_SHAPES)
+  foreach(_s IN LISTS _trace_shapes)
     if(NOT _s MATCHES "^([1-9][0-9]*)x([1-9][0-9]*)x([1-9][0-9]*)$")
       message(FATAL_ERROR "SRL_TRACE_SHAPES: '${_s}' is not <in>x<hidden>x<out>")
     endif()

@@ -76,6 +76,13 @@ const CLI::Validator non_negative_integer(
     },
     "");
 
+// "a|b|c" for the arms or the shapes of the registry.
+template <class E, std::size_t N> std::string choices(const E (&all)[N]) {
+    std::string s;
+    for (const E e : all) s += (s.empty() ? "" : "|") + std::string(host::to_string(e));
+    return s;
+}
+
 }  // namespace
 
 void add_dataset_command(CLI::App& app) {
@@ -85,18 +92,18 @@ void add_dataset_command(CLI::App& app) {
         "Write the inverse-kinematics data sets as CSV, one file per run: DIR/<arm>-<shape>-run<k>.csv (k from 0). "
         "Each run is drawn from its own random stream, determined by (seed, arm, shape, k) alone.");
 
-    cmd->add_option("--arm", opts->arm, "Arm: puma or stanford")
+    cmd->add_option("--arm", opts->arm, "Arm: " + choices(host::all_arms))
         ->required()
         ->check([](const std::string& v) {
             std::string error;
             return host::parse_arm(v, &error) ? std::string() : error;
-        }, "puma|stanford");
-    cmd->add_option("--shape", opts->shape, "Inputs x targets: 3x3, 6x3 or 6x6")
+        }, choices(host::all_arms));
+    cmd->add_option("--shape", opts->shape, "Inputs x targets: " + choices(host::all_shapes))
         ->required()
         ->check([](const std::string& v) {
             std::string error;
             return host::parse_shape(v, &error) ? std::string() : error;
-        }, "3x3|6x3|6x6");
+        }, choices(host::all_shapes));
     cmd->add_option("--runs", opts->runs, "Number of runs (files)")
         ->capture_default_str()
         ->check(non_negative_integer)

@@ -104,7 +104,7 @@ public:
         if (!tty_) return;
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         const std::size_t fresh = done - already_;
-        const double rate = secs > 0 ? static_cast<double>(fresh * trials_ * host::learner_count) / secs : 0.0;
+        const double rate = secs > 0 ? static_cast<double>(fresh * trials_ * srl::learner_count) / secs : 0.0;
         const double left = fresh > 0 ? secs / static_cast<double>(fresh) * static_cast<double>(total_ - done) : 0.0;
         const int width = 30;
         const int filled = total_ ? static_cast<int>(width * done / total_) : width;
@@ -149,7 +149,7 @@ int run_report(const fs::path& dir, bool figures) {
                             (figures ? "" : " --no-figures");
     const int rc = std::system(cmd.c_str());
     if (rc != 0) {
-        std::cerr << "srl: error: the report (stats.md, figures) failed: " << cmd << '\n';
+        std::cerr << "srl: error: the report (table1.md, stats.md, figures) failed: " << cmd << '\n';
         return 1;
     }
     return 0;
@@ -163,13 +163,12 @@ bool write_manifest(const fs::path& dir, const json& manifest, std::string* erro
     return host::write_file_atomic((dir / "manifest.json").string(), manifest.dump(2) + "\n", error);
 }
 
-// Writes runs.csv, curves.csv, table1.md from a complete grid, then the report.
+// Writes runs.csv and curves.csv from a complete grid, then the report (table1.md, stats.md, figures).
 int finalize(const fs::path& out, const ExperimentConfig& config, std::size_t runs,
              const std::vector<TaskResult>& results, bool report, bool figures) {
     std::string error;
     if (!host::write_runs_csv((out / "runs.csv").string(), results, &error) ||
-        !host::write_curves_csv((out / "curves.csv").string(), results, runs, config.trials, &error) ||
-        !host::write_table1_md((out / "table1.md").string(), results, config, runs, &error)) {
+        !host::write_curves_csv((out / "curves.csv").string(), results, runs, config.trials, &error)) {
         std::cerr << "srl: error: " << error << '\n';
         return 1;
     }
@@ -289,7 +288,7 @@ int run_replicate(const ReplicateOptions& o) {
         return 130;
     }
 
-    const std::size_t fresh_trials = (mine.size() - already) * o.trials * host::learner_count;
+    const std::size_t fresh_trials = (mine.size() - already) * o.trials * srl::learner_count;
     json manifest = {
         {"tool", "srl replicate"},
         {"version", srl::version::string},
@@ -307,7 +306,7 @@ int run_replicate(const ReplicateOptions& o) {
         return 1;
     }
     std::printf("benchmark: %zu trials (%zu learner runs of %zu trials) in %.2f s wall on %zu threads: %.3g trials/s\n",
-                fresh_trials, (mine.size() - already) * host::learner_count, o.trials, wall, threads,
+                fresh_trials, (mine.size() - already) * srl::learner_count, o.trials, wall, threads,
                 wall > 0 ? static_cast<double>(fresh_trials) / wall : 0.0);
     if (shards > 1) {
         std::printf("shard %zu/%zu complete (%zu runs) in %s; combine all shards with: srl merge --out DIR %s ...\n",
@@ -319,8 +318,9 @@ int run_replicate(const ReplicateOptions& o) {
     for (auto& r : results) complete.push_back(std::move(*r));
     const int rc = finalize(out, config, o.runs, complete, !o.no_report, !o.no_figures);
     if (rc == 0)
-        std::printf("results in %s: table1.md runs.csv curves.csv manifest.json%s\n", out.string().c_str(),
-                    o.no_report ? "" : (o.no_figures ? " stats.md" : " stats.md figure1-*.png figure2-*.png"));
+        std::printf("results in %s: runs.csv curves.csv manifest.json%s\n", out.string().c_str(),
+                    o.no_report ? ""
+                                : (o.no_figures ? " table1.md stats.md" : " table1.md stats.md figure1-*.png figure2-*.png"));
     return rc;
 }
 
@@ -407,8 +407,10 @@ void add_replicate_command(CLI::App& app) {
     auto o = std::make_shared<ReplicateOptions>();
     CLI::App* cmd = app.add_subcommand(
         "replicate",
-        "Run the paper's experiment: 6 learners x 6 data sets x runs; writes runs.csv, curves.csv, table1.md, "
-        "stats.md, figures and manifest.json to --out (resumable; --shard for clusters)");
+        "Run the paper's experiment: " + std::to_string(srl::learner_count) + " learners x " +
+            std::to_string(host::dataset_count) +
+            " data sets x runs; writes runs.csv, curves.csv, manifest.json and the report (table1.md, stats.md, "
+            "figures) to --out (resumable; --shard for clusters)");
     cmd->add_option("--runs", o->runs, "independent runs per data set and learner")->check(CLI::Range(1, 100000))->capture_default_str();
     cmd->add_option("--trials", o->trials, "trials per run (the change is at the half)")->check(CLI::Range(2, 100000000))->capture_default_str();
     std::string scalars;
@@ -418,8 +420,8 @@ void add_replicate_command(CLI::App& app) {
     cmd->add_option("--seed", o->seed, "master seed of data sets and agents")->capture_default_str();
     cmd->add_option("--shard", o->shard, "I/N: run only the deterministic 1/N slice I of the grid (merge later)")->capture_default_str();
     cmd->add_option("--out", o->out, "output folder (created; completed runs in it are reused)")->required();
-    cmd->add_flag("--no-report", o->no_report, "skip stats.md and the figures (no Python needed)");
-    cmd->add_flag("--no-figures", o->no_figures, "write stats.md but no figures");
+    cmd->add_flag("--no-report", o->no_report, "skip table1.md, stats.md and the figures (no Python needed)");
+    cmd->add_flag("--no-figures", o->no_figures, "write table1.md and stats.md but no figures");
     cmd->callback([o] {
         const int rc = run_replicate(*o);
         if (rc != 0) throw CLI::RuntimeError(rc);
@@ -430,8 +432,8 @@ void add_replicate_command(CLI::App& app) {
         "merge", "Combine the --out folders of srl replicate shards into the outputs of one unsharded run");
     merge->add_option("dirs", m->dirs, "shard output folders")->required()->check(CLI::ExistingDirectory);
     merge->add_option("--out", m->out, "where to write the merged outputs")->required();
-    merge->add_flag("--no-report", m->no_report, "skip stats.md and the figures");
-    merge->add_flag("--no-figures", m->no_figures, "write stats.md but no figures");
+    merge->add_flag("--no-report", m->no_report, "skip table1.md, stats.md and the figures");
+    merge->add_flag("--no-figures", m->no_figures, "write table1.md and stats.md but no figures");
     merge->callback([m] {
         const int rc = run_merge(*m);
         if (rc != 0) throw CLI::RuntimeError(rc);

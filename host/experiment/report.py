@@ -1,14 +1,25 @@
 #!/usr/bin/python3
-"""Statistics and figures for an `srl replicate` output folder.
+"""Table 1, statistics and figures for an `srl replicate` output folder.
 
 Usage: /usr/bin/python3 host/experiment/report.py DIR [--no-figures] [--only-stats]
 
 Reads DIR/manifest.json (runs, trials, scalar, seed: at the top level or under "config"),
-DIR/runs.csv and (unless --only-stats) DIR/curves.csv, and writes
+DIR/runs.csv and (unless --only-stats) DIR/curves.csv, and writes DIR/table1.md,
 DIR/stats.md and (unless --no-figures or --only-stats) DIR/figure1-<arm>-<shape>.png and
 DIR/figure2-<arm>-<shape>.png. Needs Debian's numpy, scipy and matplotlib (Agg backend, no
 display, no network). --no-figures still reads and checks curves.csv; --only-stats reads
-only manifest.json and runs.csv.
+only manifest.json and runs.csv. The learners, arms and shapes are the registry's
+(registry.py); the paper's published Table 1 values are paper_table1.csv.
+
+Table 1
+-------
+Per data set, learner and window, computed once (table1()) from runs.csv and shown by both
+table1.md (0.1 percent, beside the paper's values) and stats.md (0.01 percent): r, the mean
+over runs of the run's mean reward; sd, the mean over runs of the run's within-window sample
+standard deviation (the protocol's measure); between, the sample standard deviation (n - 1)
+across runs of the runs' mean reward. Sums run over the runs in run order. table1.md shows a
+legible paper value as `paper (ours - paper)`: the paper's r against r, the paper's sd
+against between, which the paper's sd values match.
 
 Statistical method
 ------------------
@@ -74,8 +85,8 @@ Degenerate input (a clear note, never a crash):
 
 Input checks: exact headers, field counts, known arm/shape/learner names, integer runs
 0..R-1 (R from manifest.json), finite rewards in [0, 1], sorted order (arm, shape,
-learner in the order ssrl, surl, snrl, reinforce-s, reinforce-u, reinforce-n, run), every
-data set complete (6 learners x R runs), curves.csv with trials 0..T-1 per data set, its
+learner in the registry's order, run), every data set complete (every learner x R runs),
+curves.csv with trials 0..T-1 per data set, its
 _ma100 columns equal to the trailing 100-trial mean of its per-trial columns, and its
 window means equal to runs.csv's means averaged over runs (both to 1e-5). A failed check
 stops with an error naming the file and line (exit status 2). A subset of the six data sets
@@ -96,20 +107,23 @@ import math
 import os
 import sys
 
-import numpy as np
-from scipy import stats
+sys.dont_write_bytecode = True  # leave no __pycache__ beside the script
+import numpy as np  # noqa: E402
+from scipy import stats  # noqa: E402
 
+import registry  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
 ALPHA = 0.001
-ARMS = ("puma", "stanford")
-ARM_NAMES = {"puma": "PUMA", "stanford": "Stanford"}
-SHAPES = ("3x3", "6x3", "6x6")
-LEARNERS = ("ssrl", "surl", "snrl", "reinforce-s", "reinforce-u", "reinforce-n")
-LEARNER_NAMES = {"ssrl": "SSRL", "surl": "SURL", "snrl": "SNRL",
-                 "reinforce-s": "REINFORCE S", "reinforce-u": "REINFORCE U", "reinforce-n": "REINFORCE N"}
-SHORT_NAMES = {"ssrl": "SSRL", "surl": "SURL", "snrl": "SNRL",
-               "reinforce-s": "R-S", "reinforce-u": "R-U", "reinforce-n": "R-N"}
+ARMS = tuple(a.id for a in registry.arms())
+ARM_NAMES = {a.id: a.name for a in registry.arms()}
+SHAPES = tuple(s.data for s in registry.shapes())
+LEARNERS = tuple(l.slug for l in registry.learners())
+LEARNER_NAMES = {l.slug: l.name for l in registry.learners()}
 WINDOWS = ("entire", "pre", "post")
 WINDOW_NAMES = {"entire": "entire run", "pre": "last 1k before change", "post": "last 1k of run"}
+# The paper's hypotheses: H1, each S*RL learner against its REINFORCE counterpart; H2 among the
+# three S*RL learners.
 H1_PAIRS = (("ssrl", "reinforce-s"), ("surl", "reinforce-u"), ("snrl", "reinforce-n"))
 H1_WINDOWS = ("entire", "post")
 QUADE_LEARNERS = ("ssrl", "surl", "snrl")
@@ -117,11 +131,17 @@ H2_ORDERED = ((0, 1), (1, 2), (0, 2))  # indices into QUADE_LEARNERS: (better, w
 RUNS_HEADER = ["arm", "shape", "learner", "run", "mean_entire", "sd_entire", "mean_pre", "sd_pre",
                "mean_post", "sd_post"]
 CURVES_HEADER = ["arm", "shape", "trial"] + list(LEARNERS) + [l + "_ma100" for l in LEARNERS]
-# Colours as in the paper's Figure 1: dark/light blue, green, red for S*RL / REINFORCE.
+# Colours as in the paper's Figure 1: dark/light blue, green, red for S*RL / REINFORCE; any
+# other learner takes the next colour of matplotlib's cycle.
 COLOURS = {"ssrl": "#0b3d91", "reinforce-s": "#74b3f0",
            "surl": "#0a6b1f", "reinforce-u": "#8fd68a",
            "snrl": "#9e0f0f", "reinforce-n": "#f28b82"}
+# Figure 1 draws the H1 pairs first, in the paper's order, then any other learner.
+FIGURE1_ORDER = tuple(l for pair in H1_PAIRS for l in pair) + \
+    tuple(l for l in LEARNERS if not any(l in pair for pair in H1_PAIRS))
 CONSISTENCY_TOL = 1e-5  # curves.csv vs runs.csv and _ma100 vs its own columns
+PAPER_TABLE1 = os.path.join(HERE, "paper_table1.csv")
+assert all(l in LEARNERS for pair in H1_PAIRS for l in pair) and all(l in LEARNERS for l in QUADE_LEARNERS)
 
 
 class InputError(Exception):
@@ -130,6 +150,12 @@ class InputError(Exception):
 
 def dataset_name(arm, shape):
     return f"{ARM_NAMES[arm]} {shape}"
+
+
+def short_name(learner):
+    """A learner's name for crowded labels: REINFORCE S -> R-S."""
+    name = LEARNER_NAMES[learner]
+    return "R-" + name[len("REINFORCE "):] if name.startswith("REINFORCE ") else name
 
 
 def window_bounds(window, trials):
@@ -509,6 +535,46 @@ def check_curves(curves_path, curves, runs_data, trials):
 
 # ----------------------------------------------------------------------------- analysis
 
+def table1(runs_data):
+    """Table 1: {(arm, shape): {learner: {window: (r, sd, between)}}}, fractions of 1.
+
+    r and sd are the means over runs of the run's mean and within-window sd, between the
+    sample sd across runs of the run means (nan for one run); summed in run order."""
+    out = {}
+    for key, d in runs_data.items():
+        out[key] = {}
+        for l in LEARNERS:
+            out[key][l] = {}
+            for w in WINDOWS:
+                means, sds = d[l]["mean"][w], d[l]["sd"][w]
+                n = float(len(means))
+                r = sd = 0.0
+                for m, s in zip(means, sds):
+                    r += float(m)
+                    sd += float(s)
+                r /= n
+                sd /= n
+                ss = 0.0
+                for m in means:
+                    ss += (float(m) - r) * (float(m) - r)
+                between = math.sqrt(ss / (n - 1)) if len(means) > 1 else float("nan")
+                out[key][l][w] = (r, sd, between)
+    return out
+
+
+def load_paper_table1(path=PAPER_TABLE1):
+    """The paper's legible Table 1 values: {(arm, shape, learner, window): (r or None, sd or None)}, percent."""
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    out = {}
+    for row in rows:
+        key = (row["arm"], row["shape"], row["learner"], row["window"])
+        if key[0] not in ARMS or key[1] not in SHAPES or key[2] not in LEARNERS or key[3] not in WINDOWS:
+            raise ValueError(f"{path}: unknown data set, learner or window in {row}")
+        out[key] = tuple(float(row[c]) if row[c] else None for c in ("r", "sd"))
+    return out
+
+
 def analyse(runs_data):
     """All tests and verdicts, per data set."""
     results = {}
@@ -556,7 +622,45 @@ def pct(x):
     return f"{100.0 * x:.2f}"
 
 
-def write_stats(path, manifest, runs_data, results, curve_check, runs):
+def _atomic_write(path, text):
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def write_table1(path, manifest, t1, paper):
+    """table1.md: Table 1 (table1()) in percent, beside the paper's legible values."""
+    def cell(ours, theirs):
+        return "" if theirs is None else f"{theirs:.1f} ({ours - theirs:+.1f})"
+
+    out = ["# Table 1: mean reward and mean standard deviation of reward, in percent", "",
+           f"Mean over {manifest['runs']} runs of each run's mean reward (r) and of each run's sample standard "
+           f"deviation of reward (sd), per window; {manifest['trials']} trials per run, scalar "
+           f"{manifest['scalar']}, seed {manifest['seed']}.",
+           "`sd` is the protocol's measure (docs/ALGORITHM.md): the mean over runs of each run's standard",
+           "deviation of reward. `between` is the standard deviation across runs of the runs' mean reward.",
+           "Where the paper's Table 1 has a legible value it is shown as `paper (ours - paper)`, the r against our r",
+           "and the sd against our `between`, which the paper's sd values match (our within-run sd is several",
+           "times larger than any sd the paper reports; see docs/REPLICATION.md)."]
+    for (arm, shape), by_learner in t1.items():
+        out += ["", f"## {arm} {shape}", ""]
+        out.append("| learner |" + "".join(f" {WINDOW_NAMES[w]} r | sd | between | paper r | paper sd |"
+                                           for w in WINDOWS))
+        out.append("|---|" + "---:|---:|---:|---:|---:|" * len(WINDOWS))
+        for l in LEARNERS:
+            line = f"| {l} |"
+            for w in WINDOWS:
+                r, sd, between = by_learner[l][w]
+                between = 0.0 if between != between else between  # one run: no spread
+                p_r, p_sd = paper.get((arm, shape, l, w), (None, None))
+                line += (f" {100 * r:.1f} | {100 * sd:.1f} | {100 * between:.1f} | {cell(100 * r, p_r)} | "
+                         f"{cell(100 * between, p_sd)} |")
+            out.append(line)
+    _atomic_write(path, "\n".join(out) + "\n")
+
+
+def write_stats(path, manifest, runs_data, t1, results, curve_check, runs):
     L = []
     add = L.append
     add("# Statistics of the replication")
@@ -591,7 +695,8 @@ def write_stats(path, manifest, runs_data, results, curve_check, runs):
         "p < 0.001 and post-hoc SSRL > SURL and SURL > SNRL significant; judged on the last 1k of the run, "
         "the entire run shown beside it).")
     add("")
-    add("| data set | H1 SSRL > R-S | H1 SURL > R-U | H1 SNRL > R-N | H1 | H2 last 1k of run | H2 entire run |")
+    add("| data set | " + " | ".join(f"H1 {LEARNER_NAMES[a]} > {short_name(b)}" for a, b in H1_PAIRS) +
+        " | H1 | H2 last 1k of run | H2 entire run |")
     add("|---|---|---|---|---|---|---|")
     for key, r in results.items():
         add(f"| {dataset_name(*key)} | " + " | ".join(r["h1"][p] for p in H1_PAIRS) +
@@ -602,17 +707,16 @@ def write_stats(path, manifest, runs_data, results, curve_check, runs):
         add("")
         add(f"## {dataset_name(*key)}")
         add("")
-        add("Per learner and window: mean over runs of the run's mean reward, its sample sd across runs, "
-            "and the mean over runs of the run's within-window sd (Table 1's sd); percent.")
+        add("Per learner and window (Table 1, as in table1.md): mean over runs of the run's mean reward, its "
+            "sample sd across runs, and the mean over runs of the run's within-window sd (Table 1's sd); percent.")
         add("")
         add("| learner | " + " | ".join(f"{WINDOW_NAMES[w]} mean | sd across runs | mean sd" for w in WINDOWS) + " |")
         add("|---|" + "---:|---:|---:|" * len(WINDOWS))
         for l in LEARNERS:
             cells = []
             for w in WINDOWS:
-                m = d[l]["mean"][w]
-                sd_runs = float(np.std(m, ddof=1)) if m.size > 1 else float("nan")
-                cells += [pct(m.mean()), fmt_num(100.0 * sd_runs, 2), pct(d[l]["sd"][w].mean())]
+                mean, mean_sd, between = t1[key][l][w]
+                cells += [pct(mean), fmt_num(100.0 * between, 2), pct(mean_sd)]
             add(f"| {LEARNER_NAMES[l]} | " + " | ".join(cells) + " |")
 
         add("")
@@ -674,11 +778,7 @@ def write_stats(path, manifest, runs_data, results, curve_check, runs):
             "; ".join(f"{WINDOW_NAMES[w]}: **{r['h2'][w][0]}** ({r['h2'][w][1]})" for w in ("post", "entire")) +
             f"; for information, {WINDOW_NAMES['pre']}: {r['h2']['pre'][0]} ({r['h2']['pre'][1]}).")
     add("")
-    text = "\n".join(L)
-    tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    _atomic_write(path, "\n".join(L))
 
 
 def _save(fig, path):
@@ -691,8 +791,8 @@ def figure1(path, key, curve, runs, trials):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(8, 5))
     x = np.arange(trials)
-    for l in ("ssrl", "reinforce-s", "surl", "reinforce-u", "snrl", "reinforce-n"):
-        ax.plot(x, curve["ma100"][l], color=COLOURS[l], lw=1.1, label=LEARNER_NAMES[l])
+    for l in FIGURE1_ORDER:
+        ax.plot(x, curve["ma100"][l], color=COLOURS.get(l), lw=1.1, label=LEARNER_NAMES[l])
     ax.axvline(trials // 2, color="0.35", ls="--", lw=1.0, label=f"change (trial {trials // 2})")
     ax.set_xlim(0, trials - 1)
     ax.set_xlabel("trial")
@@ -716,7 +816,7 @@ def figure2(path, key, d, runs):
             data.append(d[l]["mean"][w])
             positions.append(3 * w_index + l_index + 1)
             colours.append(COLOURS[l])
-            labels.append(SHORT_NAMES[l])
+            labels.append(short_name(l))
     bp = ax.boxplot(data, positions=positions, widths=0.7, patch_artist=True, showfliers=True,
                     medianprops={"color": "black"}, flierprops={"marker": "o", "markersize": 4})
     for patch, median, c, l in zip(bp["boxes"], bp["medians"], colours, labels):
@@ -743,11 +843,12 @@ def figure2(path, key, d, runs):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(
-        description="Statistics (stats.md) and figures for an `srl replicate` output folder.")
+        description="Table 1 (table1.md), statistics (stats.md) and figures for an `srl replicate` output folder.")
     parser.add_argument("dir", metavar="DIR", help="folder with manifest.json, runs.csv, curves.csv")
-    parser.add_argument("--no-figures", action="store_true", help="write stats.md only (curves.csv still checked)")
+    parser.add_argument("--no-figures", action="store_true",
+                        help="write table1.md and stats.md only (curves.csv still checked)")
     parser.add_argument("--only-stats", action="store_true",
-                        help="write stats.md only, from manifest.json and runs.csv (curves.csv not read)")
+                        help="write table1.md and stats.md only, from manifest.json and runs.csv (curves.csv not read)")
     args = parser.parse_args(argv)
     folder = args.dir
     try:
@@ -764,10 +865,18 @@ def main(argv=None):
     except InputError as e:
         print(f"report.py: error: {e}", file=sys.stderr)
         return 2
+    try:
+        paper = load_paper_table1()
+    except (OSError, ValueError) as e:
+        print(f"report.py: error: the paper's Table 1: {e}", file=sys.stderr)
+        return 2
+    t1 = table1(runs_data)
+    table1_path = os.path.join(folder, "table1.md")
+    write_table1(table1_path, manifest, t1, paper)
     results = analyse(runs_data)
     stats_path = os.path.join(folder, "stats.md")
-    write_stats(stats_path, manifest, runs_data, results, curve_check, runs)
-    written = [stats_path]
+    write_stats(stats_path, manifest, runs_data, t1, results, curve_check, runs)
+    written = [table1_path, stats_path]
     if curves is not None and not args.no_figures:
         import matplotlib
         matplotlib.use("Agg")

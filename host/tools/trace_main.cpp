@@ -5,9 +5,12 @@
 //
 //   srl_trace --learner SSRL --scalar float --shape 6x7x6 --seed 1 --data FILE [--trials N]
 //
-// The learner/scalar/shape combinations come from compile definitions (X-macro lists set by
-// host/CMakeLists.txt from SRL_TRACE_SCALARS and SRL_TRACE_SHAPES). Exit status: 0 the whole
-// data set ran; 1 the data set is malformed; 2 bad usage or a file that cannot be opened.
+// Every learner of the registry (<srl/learners.def>, by its alias) is compiled in; the
+// scalar/shape combinations come from compile definitions (X-macro lists that
+// host/CMakeLists.txt sets from SRL_TRACE_SCALARS and SRL_TRACE_SHAPES, by default the
+// registry's scalars and shapes). Exit status: 0 the whole data set ran; 1 the data set is
+// malformed; 2 bad usage or a file that cannot be opened.
+#include <srl/learners.hpp>
 #include <srl/srl.hpp>
 
 #include "srl_io/csv.hpp"
@@ -59,11 +62,19 @@ struct StdoutSink {
     }
 };
 
+// "SSRL, SURL, ..." (separator ", ") or "SSRL, SURL, ... or ReinforceN" (last " or ").
+std::string learner_aliases(const char* last) {
+    std::string s;
+    for (std::size_t l = 0; l < srl::learner_count; ++l)
+        s += std::string(l == 0 ? "" : (l + 1 == srl::learner_count ? last : ", ")) + srl::learners[l].alias;
+    return s;
+}
+
 struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
 };
 
-template <class Learner>
+template <class AgentType>
 int run(const char* learner_name, const Options& o) {
     std::unique_ptr<std::FILE, FileCloser> file(std::fopen(o.data.c_str(), "rb"));
     if (!file) {
@@ -73,8 +84,8 @@ int run(const char* learner_name, const Options& o) {
     FileSource source(file.get());
     srl_io::CsvReader<FileSource> csv(source);
     StdoutSink sink;
-    const srl::Params<typename Learner::scalar_type> params{};
-    auto agent = std::make_unique<Learner>(params, o.seed);
+    const srl::Params<typename AgentType::scalar_type> params{};
+    auto agent = std::make_unique<AgentType>(params, o.seed);
     const srl_io::TraceResult result = srl_io::run_trace(*agent, learner_name, o.seed, csv, sink, o.trials);
     if (std::fflush(stdout) != 0 || !sink.ok) {
         std::fprintf(stderr, "srl_trace: error: writing the trace failed\n");
@@ -91,14 +102,15 @@ int run(const char* learner_name, const Options& o) {
 
 template <class T, std::size_t In, std::size_t H, std::size_t Out>
 int dispatch_learner(const Options& o) {
-    if (o.learner == "SSRL") return run<srl::SSRL<T, In, H, Out>>("SSRL", o);
-    if (o.learner == "SURL") return run<srl::SURL<T, In, H, Out>>("SURL", o);
-    if (o.learner == "SNRL") return run<srl::SNRL<T, In, H, Out>>("SNRL", o);
-    if (o.learner == "ReinforceS") return run<srl::ReinforceS<T, In, H, Out>>("ReinforceS", o);
-    if (o.learner == "ReinforceU") return run<srl::ReinforceU<T, In, H, Out>>("ReinforceU", o);
-    if (o.learner == "ReinforceN") return run<srl::ReinforceN<T, In, H, Out>>("ReinforceN", o);
-    std::fprintf(stderr, "srl_trace: error: unknown learner '%s' (SSRL, SURL, SNRL, ReinforceS, ReinforceU, ReinforceN)\n",
-                 o.learner.c_str());
+    int rc = -1;
+    srl::for_each_learner([&](auto id) {
+        constexpr srl::LearnerId L = decltype(id)::value;
+        const char* alias = srl::learner_info(L).alias;
+        if (rc == -1 && o.learner == alias) rc = run<srl::AgentOf<L, T, In, H, Out>>(alias, o);
+    });
+    if (rc != -1) return rc;
+    std::fprintf(stderr, "srl_trace: error: unknown learner '%s' (%s)\n", o.learner.c_str(),
+                 learner_aliases(", ").c_str());
     return 2;
 }
 
@@ -137,7 +149,7 @@ int main(int argc, char** argv) {
     CLI::App app{"srl_trace: a learner's reward trace over a data set, in the firmware app's format (parity test)",
                  "srl_trace"};
     Options o;
-    app.add_option("--learner", o.learner, "SSRL, SURL, SNRL, ReinforceS, ReinforceU or ReinforceN")->capture_default_str();
+    app.add_option("--learner", o.learner, learner_aliases(" or "))->capture_default_str();
     app.add_option("--scalar", o.scalar, "Scalar type (float, double, ...)")->capture_default_str();
     app.add_option("--shape", o.shape, "<inputs>x<hidden>x<outputs>")->capture_default_str();
     app.add_option("--seed", o.seed, "The Agent's seed")->capture_default_str();

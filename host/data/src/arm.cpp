@@ -1,29 +1,56 @@
 #include <srl/host/arm.hpp>
 
+#include <cstddef>
+#include <string>
+
 namespace srl::host {
 
 std::string_view to_string(Arm arm) noexcept {
     switch (arm) {
-        case Arm::puma: return "puma";
-        case Arm::stanford: return "stanford";
+#define SRL_ARM(id, name) \
+    case Arm::id: return #id;
+#include <srl/host/datasets.def>
+    }
+    return "?";
+}
+
+std::string_view display_name(Arm arm) noexcept {
+    switch (arm) {
+#define SRL_ARM(id, name) \
+    case Arm::id: return name;
+#include <srl/host/datasets.def>
     }
     return "?";
 }
 
 std::string_view to_string(Shape shape) noexcept {
     switch (shape) {
-        case Shape::s3x3: return "3x3";
-        case Shape::s6x3: return "6x3";
-        case Shape::s6x6: return "6x6";
+#define SRL_SHAPE(in, hidden, out) \
+    case Shape::s##in##x##out: return #in "x" #out;
+#include <srl/host/datasets.def>
     }
     return "?";
 }
+
+namespace {
+
+// 'a', 'b' or 'c'
+template <class E, std::size_t N> std::string one_of(const E (&all)[N]) {
+    std::string s;
+    for (std::size_t i = 0; i < N; ++i) {
+        if (i > 0) s += i + 1 == N ? " or " : ", ";
+        s += "'" + std::string(to_string(all[i])) + "'";
+    }
+    return s;
+}
+
+}  // namespace
 
 std::optional<Arm> parse_arm(std::string_view name, std::string* error) {
     for (Arm a : all_arms) {
         if (name == to_string(a)) return a;
     }
-    if (error) *error = "unknown arm '" + std::string(name) + "' (expected 'puma' or 'stanford')";
+    if (error) *error = "unknown arm '" + std::string(name) + "' (expected " + one_of(all_arms) + ")";
     return std::nullopt;
 }
 
@@ -31,12 +58,36 @@ std::optional<Shape> parse_shape(std::string_view name, std::string* error) {
     for (Shape s : all_shapes) {
         if (name == to_string(s)) return s;
     }
-    if (error) *error = "unknown shape '" + std::string(name) + "' (expected '3x3', '6x3' or '6x6')";
+    if (error) *error = "unknown shape '" + std::string(name) + "' (expected " + one_of(all_shapes) + ")";
     return std::nullopt;
 }
 
-std::size_t input_count(Shape shape) noexcept { return shape == Shape::s3x3 ? 3 : 6; }
-std::size_t target_count(Shape shape) noexcept { return shape == Shape::s6x6 ? 6 : 3; }
+std::size_t input_count(Shape shape) noexcept {
+    switch (shape) {
+#define SRL_SHAPE(in, hidden, out) \
+    case Shape::s##in##x##out: return in;
+#include <srl/host/datasets.def>
+    }
+    return 0;
+}
+
+std::size_t target_count(Shape shape) noexcept {
+    switch (shape) {
+#define SRL_SHAPE(in, hidden, out) \
+    case Shape::s##in##x##out: return out;
+#include <srl/host/datasets.def>
+    }
+    return 0;
+}
+
+std::size_t hidden_count(Shape shape) noexcept {
+    switch (shape) {
+#define SRL_SHAPE(in, hidden, out) \
+    case Shape::s##in##x##out: return hidden;
+#include <srl/host/datasets.def>
+    }
+    return 0;
+}
 
 std::vector<std::string_view> input_names(Shape shape) {
     if (shape == Shape::s3x3) return {"x", "y", "z"};

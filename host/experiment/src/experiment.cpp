@@ -5,38 +5,23 @@
 
 #include "run_learners.hpp"
 
-
 #include <sstream>
 
 namespace srl::host {
 
-std::string_view to_string(Learner learner) noexcept {
-    switch (learner) {
-        case Learner::ssrl: return "ssrl";
-        case Learner::surl: return "surl";
-        case Learner::snrl: return "snrl";
-        case Learner::reinforce_s: return "reinforce-s";
-        case Learner::reinforce_u: return "reinforce-u";
-        case Learner::reinforce_n: return "reinforce-n";
-    }
-    return "?";
-}
-
-std::size_t hidden_count(Shape shape) noexcept { return shape == Shape::s3x3 ? 20 : 7; }
-
 std::array<DataSetId, dataset_count> all_datasets() noexcept {
-    return {{{Arm::puma, Shape::s3x3},
-             {Arm::puma, Shape::s6x3},
-             {Arm::puma, Shape::s6x6},
-             {Arm::stanford, Shape::s3x3},
-             {Arm::stanford, Shape::s6x3},
-             {Arm::stanford, Shape::s6x6}}};
+    std::array<DataSetId, dataset_count> all{};
+    std::size_t i = 0;
+    for (const Arm arm : all_arms)
+        for (const Shape shape : all_shapes) all[i++] = {arm, shape};
+    return all;
 }
 
 std::uint64_t config_hash(const ExperimentConfig& config) {
     std::ostringstream key;
     key << "srl-replicate/1|srl " << srl::version::string << "|trials " << config.trials << "|seed " << config.seed
-        << "|scalar " << config.scalar;
+        << "|scalar " << config.scalar << "|learners";
+    for (const LearnerInfo& l : learners) key << ' ' << l.slug;
     std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64
     for (const char c : key.str()) {
         h ^= static_cast<unsigned char>(c);
@@ -72,18 +57,26 @@ std::vector<TaskId> shard_slice(const std::vector<TaskId>& all, std::size_t shar
 
 namespace {
 
-// ------------------------------------------------------------ scalar registry
+// ------------------------------------------------------------ the scalars of scalars.def
 using RunScalar = bool (*)(const Dataset&, std::uint64_t, TaskResult&, std::string*);
 struct ScalarEntry {
     const char* name;
     RunScalar run;
 };
 constexpr ScalarEntry scalars[] = {
-    {"double", detail::run_double},
-    {"float", detail::run_float},
-    {"q16_16", detail::run_q16_16},
-    {"q4_12", detail::run_q4_12},
+#define SRL_SCALAR(name, type) {#name, detail::run_scalar<type>},
+#include <srl/host/scalars.def>
 };
+
+constexpr bool same_text(const char* a, const char* b) noexcept {
+    while (*a != '\0' && *a == *b) ++a, ++b;
+    return *a == *b;
+}
+// A scalar's name in the registry is the one its traits print (traces, benchmarks).
+#define SRL_SCALAR(id, type)                                 \
+    static_assert(same_text(#id, scalar_traits<type>::name), \
+                  "scalars.def: " #id " is not scalar_traits<" #type ">::name");
+#include <srl/host/scalars.def>
 
 const ScalarEntry* find_scalar(std::string_view name) noexcept {
     for (const ScalarEntry& s : scalars)
@@ -107,7 +100,7 @@ std::optional<TaskResult> run_task(const ExperimentConfig& config, DataSetId dat
     result.dataset = dataset;
     result.run = run;
     const Dataset data = generate(dataset.arm, dataset.shape, config.trials, config.seed, run);
-    // The agents' seed: derived from the data stream of this (data set, run), the same for all six learners.
+    // The agents' seed: derived from the data stream of this (data set, run), the same for every learner.
     SplitMix64 mix(stream_seed(config.seed, dataset.arm, dataset.shape, run) ^ 0x5EEDA6E7C0FFEE01ULL);
     const std::uint64_t agent_seed = mix.next();
     std::string why;

@@ -138,8 +138,9 @@ std::optional<TaskResult> read_part(const std::string& path, std::uint64_t hash,
     rd.get(run, 4);
     rd.get(n, 4);
     rd.get(learners, 4);
-    if (h != hash) return fail("from another configuration (trials, seed, scalar or version differ)");
-    if (n != trials || learners != learner_count || arm > 1 || shape > 2) return fail("header does not match");
+    if (h != hash) return fail("from another configuration (trials, seed, scalar, learners or version differ)");
+    if (n != trials || learners != learner_count || arm >= std::size(all_arms) || shape >= std::size(all_shapes))
+        return fail("header does not match");
     TaskResult r;
     r.dataset = {static_cast<Arm>(arm), static_cast<Shape>(shape)};
     r.run = static_cast<std::size_t>(run);

@@ -1,4 +1,4 @@
-// The two simulated arms and the three data-set shapes (see DATASETS.md).
+// The two simulated arms and the three data-set shapes (docs/DATASETS.md), listed in datasets.def.
 #pragma once
 
 #include <cstddef>
@@ -9,16 +9,31 @@
 
 namespace srl::host {
 
-enum class Arm { puma, stanford };
+// The arms and shapes of datasets.def, in its order.
+enum class Arm {
+#define SRL_ARM(id, name) id,
+#include "datasets.def"
+};
 // Inputs x targets: 3x3 = position -> 3 joints, 6x3 = pose -> 3 joints, 6x6 = pose -> 6 joints.
-enum class Shape { s3x3, s6x3, s6x6 };
+enum class Shape {
+#define SRL_SHAPE(in, hidden, out) s##in##x##out,
+#include "datasets.def"
+};
 
-inline constexpr Arm all_arms[] = {Arm::puma, Arm::stanford};
-inline constexpr Shape all_shapes[] = {Shape::s3x3, Shape::s6x3, Shape::s6x6};
+inline constexpr Arm all_arms[] = {
+#define SRL_ARM(id, name) Arm::id,
+#include "datasets.def"
+};
+inline constexpr Shape all_shapes[] = {
+#define SRL_SHAPE(in, hidden, out) Shape::s##in##x##out,
+#include "datasets.def"
+};
 
 // "puma" / "stanford" and "3x3" / "6x3" / "6x6".
 std::string_view to_string(Arm arm) noexcept;
 std::string_view to_string(Shape shape) noexcept;
+// "PUMA" / "Stanford": tables and figures.
+std::string_view display_name(Arm arm) noexcept;
 
 // Parse the names above (exact, lower case). On an unknown name, returns nullopt and, when
 // `error` is given, stores a message naming the bad value and the accepted ones.
@@ -27,6 +42,7 @@ std::optional<Shape> parse_shape(std::string_view name, std::string* error = nul
 
 std::size_t input_count(Shape shape) noexcept;   // 3 or 6
 std::size_t target_count(Shape shape) noexcept;  // 3 or 6
+std::size_t hidden_count(Shape shape) noexcept;  // the authors' hidden units: 3x3 -> 20, 6x3 and 6x6 -> 7
 
 // Column names: inputs x,y,z[,roll,pitch,yaw]; targets t1,t2,t3 (PUMA) or t1,t2,d3
 // (Stanford), followed by t4,t5,t6 for 6x6.

@@ -1,14 +1,17 @@
-// The paper's experiment: 6 learners x 6 data sets x R runs (shared/spec/ALGORITHM.md,
-// "Experiment protocol"). One task is one (data set, run): its data is generated
-// once and every learner runs on it, so the learners are compared on identical
-// data and identical initial weights (a paired design).
+// The paper's experiment: every learner x every data set x R runs (docs/REPLICATION.md).
+// One task is one (data set, run): its data is generated once and every learner runs on
+// it, so the learners are compared on identical data and identical initial weights (a
+// paired design). The learners, data sets and scalar types are the registry's:
+// <srl/learners.def>, <srl/host/datasets.def> and <srl/host/scalars.def>.
 #pragma once
 
 #include <srl/host/arm.hpp>
+#include <srl/learners.hpp>
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,27 +19,16 @@
 
 namespace srl::host {
 
-enum class Learner { ssrl, surl, snrl, reinforce_s, reinforce_u, reinforce_n };
-inline constexpr std::size_t learner_count = 6;
-inline constexpr Learner all_learners[learner_count] = {Learner::ssrl,        Learner::surl,
-                                                        Learner::snrl,        Learner::reinforce_s,
-                                                        Learner::reinforce_u, Learner::reinforce_n};
-std::string_view to_string(Learner learner) noexcept;  // ssrl|surl|snrl|reinforce-s|reinforce-u|reinforce-n
-
-/// The scalar type the learners run in. Fixed-point types are registered by
-/// scalar_names() when the core provides them.
+/// The scalar types of scalars.def, by name, in its order.
 std::vector<std::string> scalar_names();
 bool is_scalar(std::string_view name) noexcept;
 
-/// Hidden units per shape, as the authors ran them: 3x3 -> 20, 6x3 and 6x6 -> 7.
-std::size_t hidden_count(Shape shape) noexcept;
-
-/// The data sets in output order: puma 3x3, 6x3, 6x6, stanford 3x3, 6x3, 6x6.
+/// The data sets in output order: every arm (major) with every shape.
 struct DataSetId {
     Arm arm;
     Shape shape;
 };
-inline constexpr std::size_t dataset_count = 6;
+inline constexpr std::size_t dataset_count = std::size(all_arms) * std::size(all_shapes);
 std::array<DataSetId, dataset_count> all_datasets() noexcept;
 
 /// What is the same for every task of one replication.
@@ -45,7 +37,7 @@ struct ExperimentConfig {
     std::uint64_t seed = 1;
     std::string scalar = "double";
 };
-/// Identifies the content of a task's results: trials, seed, scalar and the version.
+/// Identifies the content of a task's results: trials, seed, scalar, the learners and the version.
 std::uint64_t config_hash(const ExperimentConfig& config);
 
 /// The three windows of Table 1: entire run, last 1,000 before the change, last 1,000.
@@ -75,7 +67,7 @@ struct LearnerResult {
 struct TaskResult {
     DataSetId dataset{};
     std::size_t run = 0;
-    std::array<LearnerResult, learner_count> learners{};
+    std::array<LearnerResult, learner_count> learners{};  // indexed as srl::learners
 };
 
 /// Runs every learner on run `run` of the data set. On a learner error
@@ -99,12 +91,11 @@ bool write_part(const std::string& path, std::uint64_t hash, const TaskResult& r
 std::optional<TaskResult> read_part(const std::string& path, std::uint64_t hash, std::size_t trials,
                                     std::string* error);
 
-// ---- the outputs of a complete grid (results sorted in grid order)
+// ---- the outputs of a complete grid (results sorted in grid order); Table 1, the statistics
+// and the figures are computed from them by host/experiment/report.py
 bool write_runs_csv(const std::string& path, const std::vector<TaskResult>& results, std::string* error);
 bool write_curves_csv(const std::string& path, const std::vector<TaskResult>& results, std::size_t runs,
                       std::size_t trials, std::string* error);
-bool write_table1_md(const std::string& path, const std::vector<TaskResult>& results, const ExperimentConfig& config,
-                     std::size_t runs, std::string* error);
 
 /// Writes a whole file atomically: a temporary name in the same folder, then rename.
 bool write_file_atomic(const std::string& path, const std::string& content, std::string* error);
