@@ -1,5 +1,5 @@
 // Run-level parity: full 20,000-trial runs of all six learners, the core
-// srl::Agent<double> against the independent Eigen reference (srl::ref::Learner),
+// srl::Agent<double> against the independent Eigen reference (srl::ref::Model),
 // on one data set of each shape (PUMA 3x3 with H = 20, Stanford 6x3 and PUMA 6x6
 // with H = 7, run 0 of seed 2024).
 //
@@ -28,7 +28,7 @@
 #include <srl/random.hpp>
 #include <srl/reward.hpp>
 #include <srl/ziggurat.hpp>
-#include <srl_ref/learner.hpp>
+#include <srl_ref/model.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -56,7 +56,7 @@ constexpr srl::ref::Noise to_ref(srl::Noise n) {
 }
 
 // The reference, started from the core's initial weights and sigmas (r_hat = 0 in both).
-template <class A> srl::ref::Learner reference_from(const A& a) {
+template <class A> srl::ref::Model reference_from(const A& a) {
     const auto& p = a.params();
     srl::ref::Params q;
     q.eta_w = p.eta_w;
@@ -65,7 +65,7 @@ template <class A> srl::ref::Learner reference_from(const A& a) {
     q.d = p.discount;
     q.c_s = p.c_sigma;
     q.lambda = p.lambda;
-    srl::ref::Learner ref(to_ref(A::rule), to_ref(A::noise_level), A::inputs, A::hidden, A::outputs, q);
+    srl::ref::Model ref(to_ref(A::rule), to_ref(A::noise_level), A::inputs, A::hidden, A::outputs, q);
     Eigen::MatrixXd V(ref.H(), ref.I());
     for (std::size_t k = 0; k < A::hidden; ++k) {
         for (std::size_t i = 0; i < A::fan_in; ++i) {
@@ -88,7 +88,7 @@ template <class A> srl::ref::Learner reference_from(const A& a) {
 }
 
 // The largest |a - b| / max(1, |b|) between the core's and the reference's V, W and sigma.
-template <class A> double state_difference(const A& a, const srl::ref::Learner& ref) {
+template <class A> double state_difference(const A& a, const srl::ref::Model& ref) {
     const auto mixed = [](double x, double y) { return std::abs(x - y) / std::max(1.0, std::abs(y)); };
     double d = 0.0;
     for (std::size_t k = 0; k < A::hidden; ++k) {
@@ -122,7 +122,7 @@ void check_run(const srl::host::Dataset& data, std::uint64_t seed) {
 
     A a(srl::Params<double>{}, seed);
     REQUIRE(a.status() == srl::Status::ok);
-    srl::ref::Learner ref = reference_from(a);
+    srl::ref::Model ref = reference_from(a);
     srl::Xoshiro128ss gen = srl::agent_streams(seed).noise;  // the reference's own copy of the noise stream
     Eigen::VectorXd z(ref.S());
     const auto feed = [&] {
@@ -146,7 +146,7 @@ void check_run(const srl::host::Dataset& data, std::uint64_t seed) {
         for (std::size_t j = 0; j < Out; ++j) td(static_cast<Eigen::Index>(j)) = target[j] = data.target(t, j);
         r_core[t] = srl::reward(target, a.act(x));
         REQUIRE(a.learn(r_core[t]) == srl::Status::ok);
-        r_ref[t] = srl::ref::Learner::reward(td, ref.act(xd));
+        r_ref[t] = srl::ref::Model::reward(td, ref.act(xd));
         ref.learn(r_ref[t]);
         feed();  // the next trial's noise
     }

@@ -1,5 +1,5 @@
 // Step-level parity: the core srl::Agent against the independent Eigen reference
-// (host/reference, srl::ref::Learner), trial by trial, for all six learners and
+// (host/reference, srl::ref::Model), trial by trial, for all six learners and
 // the three network shapes the authors ran.
 //
 // Two measures of the difference between a core value a and the reference's b:
@@ -26,7 +26,7 @@
 // and shape) so the test log records them.
 #include <srl/agent.hpp>
 #include <srl/reward.hpp>
-#include <srl_ref/learner.hpp>
+#include <srl_ref/model.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -63,12 +63,12 @@ template <class A> srl::ref::Params ref_params(const A& a) {
     return q;
 }
 
-template <class A> srl::ref::Learner make_reference(const A& a) {
-    return srl::ref::Learner(to_ref(A::rule), to_ref(A::noise_level), A::inputs, A::hidden, A::outputs, ref_params(a));
+template <class A> srl::ref::Model make_reference(const A& a) {
+    return srl::ref::Model(to_ref(A::rule), to_ref(A::noise_level), A::inputs, A::hidden, A::outputs, ref_params(a));
 }
 
 // eps of the core, in the reference's granularity shape.
-template <class A> Eigen::MatrixXd core_eps(const A& a, const srl::ref::Learner& ref) {
+template <class A> Eigen::MatrixXd core_eps(const A& a, const srl::ref::Model& ref) {
     Eigen::MatrixXd eps = Eigen::MatrixXd::Zero(ref.sigma_rows(), ref.sigma_cols());
     for (std::size_t j = 0; j < A::outputs; ++j) {
         for (std::size_t k = 0; k < A::hidden; ++k) {
@@ -81,7 +81,7 @@ template <class A> Eigen::MatrixXd core_eps(const A& a, const srl::ref::Learner&
 }
 
 // Copies the core's V, W, sigma, eps and r_hat into the reference.
-template <class A> void copy_state(const A& a, srl::ref::Learner& ref) {
+template <class A> void copy_state(const A& a, srl::ref::Model& ref) {
     Eigen::MatrixXd V(ref.H(), ref.I());
     for (std::size_t k = 0; k < A::hidden; ++k) {
         for (std::size_t i = 0; i < A::fan_in; ++i) {
@@ -135,7 +135,7 @@ struct Measured {
 };
 
 // Compares the core's state after learn() with the reference's.
-template <class A> void compare_state(const A& a, const srl::ref::Learner& ref, Measured& d) {
+template <class A> void compare_state(const A& a, const srl::ref::Model& ref, Measured& d) {
     for (std::size_t k = 0; k < A::hidden; ++k) {
         const auto kk = static_cast<Eigen::Index>(k);
         for (std::size_t i = 0; i < A::fan_in; ++i) {
@@ -161,7 +161,7 @@ Measured run_steps(std::uint64_t seed, int trials, bool resync) {
     using A = srl::Agent<T, In, H, Out, R, N>;
     A a(srl::Params<T>{}, seed);
     REQUIRE(a.status() == srl::Status::ok);
-    srl::ref::Learner ref = make_reference(a);
+    srl::ref::Model ref = make_reference(a);
     copy_state(a, ref);
     Uniform u{srl::Xoshiro128ss(seed ^ 0x5eed5eedULL)};
     Measured d;
@@ -188,7 +188,7 @@ Measured run_steps(std::uint64_t seed, int trials, bool resync) {
         const Eigen::VectorXd& od = ref.act(xd);
         for (std::size_t j = 0; j < Out; ++j) d.add(&Diffs::o, to_d(o[j]), od(static_cast<Eigen::Index>(j)));
         const T r = srl::reward(target, o);
-        const double rd = srl::ref::Learner::reward(td, od);
+        const double rd = srl::ref::Model::reward(td, od);
         d.add(&Diffs::r, to_d(r), rd);
         REQUIRE(a.learn(r) == srl::Status::ok);
         ref.learn(rd);
@@ -258,7 +258,7 @@ TEST_CASE("reference: one trial by hand (n=1, H=1, J=1)", "[parity][reference]")
     // W = 1, eps = 0.4, sigma = 0.5: net_j = y 1.4, o = 1 / (1 + e^-(2.8 y)); t = 0.9, r = 1 - |t - o|.
     // Expected values worked out with 40-digit decimal arithmetic from the spec's equations.
     for (const auto rule : {srl::ref::Rule::srl, srl::ref::Rule::reinforce}) {
-        srl::ref::Learner ref(rule, srl::ref::Noise::synapse, 1, 1, 1);
+        srl::ref::Model ref(rule, srl::ref::Noise::synapse, 1, 1, 1);
         ref.set_V((Eigen::MatrixXd(1, 2) << 0.6, -0.2).finished());
         ref.set_W(Eigen::MatrixXd::Constant(1, 1, 1.0));
         ref.set_sigma(Eigen::MatrixXd::Constant(1, 1, 0.5));
@@ -266,7 +266,7 @@ TEST_CASE("reference: one trial by hand (n=1, H=1, J=1)", "[parity][reference]")
         const Eigen::VectorXd o = ref.act(Eigen::VectorXd::Constant(1, 0.5));
         CHECK(ref.y()(0) == Approx(0.5249791874789399861).epsilon(1e-14));
         CHECK(o(0) == Approx(0.8130485283485166603).epsilon(1e-14));
-        const double r = srl::ref::Learner::reward(Eigen::VectorXd::Constant(1, 0.9), o);
+        const double r = srl::ref::Model::reward(Eigen::VectorXd::Constant(1, 0.9), o);
         CHECK(r == Approx(0.9130485283485166603).epsilon(1e-14));
         ref.learn(r);
         CHECK(ref.r_hat() == Approx(0.4565242641742583301).epsilon(1e-14));
@@ -287,9 +287,9 @@ TEST_CASE("reference: one trial by hand (n=1, H=1, J=1)", "[parity][reference]")
 }
 
 TEST_CASE("reference: granularity shapes, noise feeding and bad input", "[parity][reference]") {
-    srl::ref::Learner s(srl::ref::Rule::srl, srl::ref::Noise::synapse, 3, 4, 2);
-    srl::ref::Learner u(srl::ref::Rule::srl, srl::ref::Noise::unit, 3, 4, 2);
-    srl::ref::Learner n(srl::ref::Rule::reinforce, srl::ref::Noise::network, 3, 4, 2);
+    srl::ref::Model s(srl::ref::Rule::srl, srl::ref::Noise::synapse, 3, 4, 2);
+    srl::ref::Model u(srl::ref::Rule::srl, srl::ref::Noise::unit, 3, 4, 2);
+    srl::ref::Model n(srl::ref::Rule::reinforce, srl::ref::Noise::network, 3, 4, 2);
     CHECK(s.sigma().rows() == 4);
     CHECK(s.sigma().cols() == 2);
     CHECK(u.sigma().rows() == 1);
@@ -313,7 +313,7 @@ TEST_CASE("reference: granularity shapes, noise feeding and bad input", "[parity
     CHECK_THROWS_AS(u.learn(0.5), std::logic_error);  // no act() yet
     u.act(Eigen::VectorXd::Constant(3, 0.5));
     CHECK_THROWS_AS(u.learn(1.5), std::invalid_argument);
-    CHECK_THROWS_AS(srl::ref::Learner(srl::ref::Rule::srl, srl::ref::Noise::unit, 0, 4, 2), std::invalid_argument);
+    CHECK_THROWS_AS(srl::ref::Model(srl::ref::Rule::srl, srl::ref::Noise::unit, 0, 4, 2), std::invalid_argument);
 }
 
 TEST_CASE("parity step, double: 3x3, H=20", "[parity]") {

@@ -5,7 +5,7 @@
 // additions, and a different rounding in one trial would make run-level traces
 // drift apart from the core's for no reason of substance. Likewise every
 // product is written in the order the spec's formula reads, left to right.
-#include <srl_ref/learner.hpp>
+#include <srl_ref/model.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +21,7 @@ std::string shape_of(const Eigen::MatrixXd& m) {
 
 void require_shape(const char* what, const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols) {
     if (m.rows() != rows || m.cols() != cols) {
-        throw std::invalid_argument(std::string("srl::ref::Learner::") + what + ": expected a " +
+        throw std::invalid_argument(std::string("srl::ref::Model::") + what + ": expected a " +
                                     std::to_string(rows) + " x " + std::to_string(cols) + " matrix, got " +
                                     shape_of(m));
     }
@@ -31,7 +31,7 @@ void require_finite(const char* what, const Eigen::MatrixXd& m) {
     for (Eigen::Index c = 0; c < m.cols(); ++c) {
         for (Eigen::Index r = 0; r < m.rows(); ++r) {
             if (!std::isfinite(m(r, c))) {
-                throw std::invalid_argument(std::string("srl::ref::Learner::") + what + ": entry (" +
+                throw std::invalid_argument(std::string("srl::ref::Model::") + what + ": entry (" +
                                             std::to_string(r) + ", " + std::to_string(c) + ") is not finite");
             }
         }
@@ -40,14 +40,14 @@ void require_finite(const char* what, const Eigen::MatrixXd& m) {
 
 Eigen::Index checked_dimension(const char* what, std::size_t value) {
     if (value < 1 || value > 100000) {
-        throw std::invalid_argument(std::string("srl::ref::Learner: ") + what + " = " + std::to_string(value) +
+        throw std::invalid_argument(std::string("srl::ref::Model: ") + what + " = " + std::to_string(value) +
                                     " (must be 1..100000)");
     }
     return static_cast<Eigen::Index>(value);
 }
 
 void require_param(bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("srl::ref::Learner: invalid parameter ") + what);
+    if (!ok) throw std::invalid_argument(std::string("srl::ref::Model: invalid parameter ") + what);
 }
 
 }  // namespace
@@ -69,7 +69,7 @@ const char* learner_name(Rule rule, Noise noise) noexcept {
     return "unknown";
 }
 
-Learner::Learner(Rule rule, Noise noise, std::size_t n, std::size_t H, std::size_t J, const Params& params)
+Model::Model(Rule rule, Noise noise, std::size_t n, std::size_t H, std::size_t J, const Params& params)
     : rule_(rule),
       noise_(noise),
       params_(params),
@@ -92,58 +92,58 @@ Learner::Learner(Rule rule, Noise noise, std::size_t n, std::size_t H, std::size
     o_ = Eigen::VectorXd::Zero(J_);
 }
 
-Eigen::Index Learner::sigma_rows() const noexcept { return noise_ == Noise::synapse ? H_ : 1; }
-Eigen::Index Learner::sigma_cols() const noexcept { return noise_ == Noise::network ? 1 : J_; }
+Eigen::Index Model::sigma_rows() const noexcept { return noise_ == Noise::synapse ? H_ : 1; }
+Eigen::Index Model::sigma_cols() const noexcept { return noise_ == Noise::network ? 1 : J_; }
 
-double Learner::sigma_of(Eigen::Index k, Eigen::Index j) const {
-    if (k < 0 || k >= H_ || j < 0 || j >= J_) throw std::out_of_range("srl::ref::Learner::sigma_of: no synapse kj");
+double Model::sigma_of(Eigen::Index k, Eigen::Index j) const {
+    if (k < 0 || k >= H_ || j < 0 || j >= J_) throw std::out_of_range("srl::ref::Model::sigma_of: no synapse kj");
     return sigma_(sigma_row(k), sigma_col(j));
 }
 
-double Learner::eps_of(Eigen::Index k, Eigen::Index j) const {
-    if (k < 0 || k >= H_ || j < 0 || j >= J_) throw std::out_of_range("srl::ref::Learner::eps_of: no synapse kj");
+double Model::eps_of(Eigen::Index k, Eigen::Index j) const {
+    if (k < 0 || k >= H_ || j < 0 || j >= J_) throw std::out_of_range("srl::ref::Model::eps_of: no synapse kj");
     return eps_(sigma_row(k), sigma_col(j));
 }
 
-void Learner::set_V(const Eigen::MatrixXd& V) {
+void Model::set_V(const Eigen::MatrixXd& V) {
     require_shape("set_V (H x I, bias column last)", V, H_, I());
     require_finite("set_V", V);
     V_ = V;
 }
 
-void Learner::set_W(const Eigen::MatrixXd& W) {
+void Model::set_W(const Eigen::MatrixXd& W) {
     require_shape("set_W (H x J)", W, H_, J_);
     require_finite("set_W", W);
     W_ = W;
 }
 
-void Learner::set_sigma(const Eigen::MatrixXd& sigma) {
+void Model::set_sigma(const Eigen::MatrixXd& sigma) {
     require_shape("set_sigma", sigma, sigma_rows(), sigma_cols());
     require_finite("set_sigma", sigma);
-    if (sigma.minCoeff() < 0.0) throw std::invalid_argument("srl::ref::Learner::set_sigma: a sigma is negative");
+    if (sigma.minCoeff() < 0.0) throw std::invalid_argument("srl::ref::Model::set_sigma: a sigma is negative");
     sigma_ = sigma;
 }
 
-void Learner::set_r_hat(double r_hat) {
-    if (!std::isfinite(r_hat)) throw std::invalid_argument("srl::ref::Learner::set_r_hat: r_hat is not finite");
+void Model::set_r_hat(double r_hat) {
+    if (!std::isfinite(r_hat)) throw std::invalid_argument("srl::ref::Model::set_r_hat: r_hat is not finite");
     r_hat_ = r_hat;
 }
 
-void Learner::set_eps(const Eigen::MatrixXd& eps) {
+void Model::set_eps(const Eigen::MatrixXd& eps) {
     require_shape("set_eps", eps, sigma_rows(), sigma_cols());
     require_finite("set_eps", eps);
     eps_ = eps;
     noise_fed_ = true;
 }
 
-void Learner::feed_standard_normals(const Eigen::VectorXd& z) {
+void Model::feed_standard_normals(const Eigen::VectorXd& z) {
     if (z.size() != S()) {
-        throw std::invalid_argument("srl::ref::Learner::feed_standard_normals: expected S = " + std::to_string(S()) +
+        throw std::invalid_argument("srl::ref::Model::feed_standard_normals: expected S = " + std::to_string(S()) +
                                     " standard normals, got " + std::to_string(z.size()));
     }
     for (Eigen::Index s = 0; s < S(); ++s) {
         if (!std::isfinite(z(s))) {
-            throw std::invalid_argument("srl::ref::Learner::feed_standard_normals: z(" + std::to_string(s) +
+            throw std::invalid_argument("srl::ref::Model::feed_standard_normals: z(" + std::to_string(s) +
                                         ") is not finite");
         }
         // The core's index order: synapse s = j*H + k, unit s = j, network s = 0.
@@ -155,24 +155,24 @@ void Learner::feed_standard_normals(const Eigen::VectorXd& z) {
     noise_fed_ = true;
 }
 
-double Learner::logistic(double z) const {
+double Model::logistic(double z) const {
     // y = 1 / (1 + exp(-lambda net)), with z = lambda net
     return 1.0 / (1.0 + std::exp(-z));
 }
 
-const Eigen::VectorXd& Learner::act(const Eigen::VectorXd& x) {
+const Eigen::VectorXd& Model::act(const Eigen::VectorXd& x) {
     if (x.size() != n_) {
-        throw std::invalid_argument("srl::ref::Learner::act: expected n = " + std::to_string(n_) + " inputs, got " +
+        throw std::invalid_argument("srl::ref::Model::act: expected n = " + std::to_string(n_) + " inputs, got " +
                                     std::to_string(x.size()));
     }
     for (Eigen::Index i = 0; i < n_; ++i) {
         if (!(x(i) >= 0.0 && x(i) <= 1.0)) {
-            throw std::invalid_argument("srl::ref::Learner::act: input x(" + std::to_string(i) +
+            throw std::invalid_argument("srl::ref::Model::act: input x(" + std::to_string(i) +
                                         ") is NaN or outside [0, 1]");
         }
     }
     if (!noise_fed_) {
-        throw std::logic_error("srl::ref::Learner::act: no noise for this trial (call set_eps or "
+        throw std::logic_error("srl::ref::Model::act: no noise for this trial (call set_eps or "
                                "feed_standard_normals after learn)");
     }
     // the state, with the bias input x_{n+1} = +1 last
@@ -196,9 +196,9 @@ const Eigen::VectorXd& Learner::act(const Eigen::VectorXd& x) {
     return o_;
 }
 
-double Learner::reward(const Eigen::VectorXd& t, const Eigen::VectorXd& o) {
+double Model::reward(const Eigen::VectorXd& t, const Eigen::VectorXd& o) {
     if (t.size() != o.size() || t.size() < 1) {
-        throw std::invalid_argument("srl::ref::Learner::reward: " + std::to_string(t.size()) + " targets for " +
+        throw std::invalid_argument("srl::ref::Model::reward: " + std::to_string(t.size()) + " targets for " +
                                     std::to_string(o.size()) + " outputs");
     }
     // eq. 6: r = 1 - (1/J) sum_j |t_j - o_j|
@@ -208,9 +208,9 @@ double Learner::reward(const Eigen::VectorXd& t, const Eigen::VectorXd& o) {
     return 1.0 - (1.0 / static_cast<double>(J)) * sum;
 }
 
-void Learner::learn(double r) {
-    if (!acted_) throw std::logic_error("srl::ref::Learner::learn: no act() since the last learn()");
-    if (!(r >= 0.0 && r <= 1.0)) throw std::invalid_argument("srl::ref::Learner::learn: reward is NaN or outside [0, 1]");
+void Model::learn(double r) {
+    if (!acted_) throw std::logic_error("srl::ref::Model::learn: no act() since the last learn()");
+    if (!(r >= 0.0 && r <= 1.0)) throw std::invalid_argument("srl::ref::Model::learn: reward is NaN or outside [0, 1]");
     const Params& p = params_;
 
     // step 3: delta = r - r_hat, r_hat from before this trial

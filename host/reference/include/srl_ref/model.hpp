@@ -47,11 +47,12 @@ struct Params {
     double lambda = 2.0;   ///< logistic steepness
 };
 
-class Learner {
+/// One of the six learners (its rule and noise level) as a plain, dynamically sized model.
+class Model {
 public:
-    /// A learner with n state inputs, H hidden and J output units; every weight,
+    /// The learner (rule, noise) with n state inputs, H hidden and J output units; every weight,
     /// sigma, eps and r_hat starts at 0: set the state before the first trial.
-    Learner(Rule rule, Noise noise, std::size_t n, std::size_t H, std::size_t J, const Params& params = Params{});
+    Model(Rule rule, Noise noise, std::size_t n, std::size_t H, std::size_t J, const Params& params = Params{});
 
     Rule rule() const noexcept { return rule_; }
     Noise noise() const noexcept { return noise_; }
