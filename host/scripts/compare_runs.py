@@ -11,8 +11,12 @@ import csv
 import os
 import sys
 
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "experiment"))
+import registry  # noqa: E402
+
 WINDOWS = (("entire", "entire run"), ("pre", "last 1k before change"), ("post", "last 1k of run"))
-LEARNERS = ["ssrl", "surl", "snrl", "reinforce-s", "reinforce-u", "reinforce-n"]
+LEARNERS = [l.slug for l in registry.learners()]
 
 
 def load(folder):

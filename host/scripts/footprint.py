@@ -25,6 +25,9 @@ import sys
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.join(ROOT, "host", "experiment"))
+import registry  # noqa: E402
 
 # The SysTick (processor) clock of QEMU's machines: SYSCLK_FRQ of hw/arm/mps2.c (all MPS2
 # FPGA images) and HCLK_FRQ of hw/arm/nrf51_soc.c. The calibration loop checks these.
@@ -32,7 +35,7 @@ MPS2_HZ = 25_000_000
 MICROBIT_HZ = 16_000_000
 ICOUNT_SHIFT = 0  # -icount shift=0: 2^0 ns of virtual time per instruction
 
-OTHER_LEARNERS = ["SURL", "SNRL", "ReinforceS", "ReinforceU", "ReinforceN"]
+OTHER_LEARNERS = [l.alias for l in registry.learners() if l.alias != "SSRL"]  # in float on the M4F
 TARGETS = [
     # name, toolchain (toolchains/cortex-<cpu>.cmake), QEMU machine, SysTick Hz, variants
     ("Cortex-M0", "m0", "microbit", MICROBIT_HZ, ["SSRL:q16_16", "SSRL:q4_12"]),
@@ -44,7 +47,7 @@ TARGETS = [
 # Also built with -O2 (CMake Release with -O2 instead of -O3): what the optimisation level costs.
 O2_VARIANTS = {"m0": ["SSRL:q16_16", "SSRL:q4_12"], "m4f": ["SSRL:float", "SSRL:q16_16"]}
 
-# Targets of issues #6 and #7.
+# The footprint targets (docs/FOOTPRINT.md, "Against the targets").
 AGENT_RAM_LIMIT = 2048      # bytes, q16_16 SSRL 6x6
 FLASH_LIMIT = 32 * 1024     # bytes, the whole example
 TRIAL_LIMITS = {("m4f", "float"): 4000, ("m0", "q4_12"): 12000}  # instructions per trial

@@ -3,7 +3,7 @@
 
 Runs a reduced replication and checks, against the files themselves:
   - every output exists and parses, with the documented headers and row counts;
-  - table1.md's numbers equal the means of runs.csv (to the printed 0.1);
+  - with --with-report, table1.md's numbers equal the means of runs.csv (to the printed 0.1);
   - curves.csv's per-trial means average to runs.csv's entire-run means;
   - the same command with 1 and 2 threads gives byte-identical CSVs;
   - shards 0/2 and 1/2 merged give byte-identical CSVs to the unsharded run;
@@ -19,8 +19,12 @@ import shutil
 import subprocess
 import sys
 
-LEARNERS = ["ssrl", "surl", "snrl", "reinforce-s", "reinforce-u", "reinforce-n"]
-DATASETS = [(a, s) for a in ("puma", "stanford") for s in ("3x3", "6x3", "6x6")]
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "host", "experiment"))
+import registry  # noqa: E402
+
+LEARNERS = [l.slug for l in registry.learners()]
+DATASETS = [(a.id, s.data) for a in registry.arms() for s in registry.shapes()]
 RUNS, TRIALS = 3, 2000
 passed = failed = 0
 
@@ -62,7 +66,7 @@ def main():
     with open(os.path.join(a, "runs.csv")) as f:
         header = f.readline().strip()
     check(header == "arm,shape,learner,run,mean_entire,sd_entire,mean_pre,sd_pre,mean_post,sd_post", "runs.csv header")
-    check(len(rows) == 6 * 6 * RUNS, f"runs.csv has {len(rows)} rows")
+    check(len(rows) == len(DATASETS) * len(LEARNERS) * RUNS, f"runs.csv has {len(rows)} rows")
     for r in rows:
         for k in ("mean_entire", "sd_entire", "mean_pre", "sd_pre", "mean_post", "sd_post"):
             v = float(r[k])
@@ -70,9 +74,10 @@ def main():
                 check(False, f"runs.csv value {k}={v} outside [0,1]")
     check({r["learner"] for r in rows} == set(LEARNERS), "all learners present")
 
-    # table1.md equals the means of runs.csv
-    table = open(os.path.join(a, "table1.md")).read()
-    for arm, shape in DATASETS:
+    # table1.md (written by the report) equals the means of runs.csv
+    table = open(os.path.join(a, "table1.md")).read() if with_report else ""
+    check(with_report or not os.path.exists(os.path.join(a, "table1.md")), "--no-report writes no table1.md")
+    for arm, shape in DATASETS if with_report else ():
         section = table.split(f"## {arm} {shape}\n")[1].split("\n## ")[0]
         for learner in LEARNERS:
             line = next(l for l in section.splitlines() if l.startswith(f"| {learner} |"))
@@ -87,12 +92,13 @@ def main():
                 mu = sum(means) / len(means)
                 between = (sum((m - mu) ** 2 for m in means) / (len(means) - 1)) ** 0.5
                 check(abs(float(cells[3 + 5 * w]) - between) <= 0.05 + 1e-9, f"table1 {arm} {shape} {learner} {name} between")
-    check("paper" in table and "(+" in table or "(-" in table, "table1 shows paper values with differences")
+    check(not with_report or "paper" in table and ("(+" in table or "(-" in table),
+          "table1 shows paper values with differences")
 
     # curves.csv: per-trial means over runs; their average is the mean of the runs' entire-run means
     with open(os.path.join(a, "curves.csv"), newline="") as f:
         curves = list(csv.DictReader(f))
-    check(len(curves) == 6 * TRIALS, f"curves.csv has {len(curves)} rows")
+    check(len(curves) == len(DATASETS) * TRIALS, f"curves.csv has {len(curves)} rows")
     for arm, shape in DATASETS:
         sel = [c for c in curves if c["arm"] == arm and c["shape"] == shape]
         for learner in LEARNERS:
@@ -115,7 +121,7 @@ def main():
                 p = os.path.join(a, f"{fig}-{arm}-{shape}.png")
                 check(os.path.exists(p) and read(p)[:8] == b"\x89PNG\r\n\x1a\n", f"{p} is a PNG")
 
-    outputs = ("runs.csv", "curves.csv", "table1.md")
+    outputs = ("runs.csv", "curves.csv")
     # threads do not change the results
     b = os.path.join(work, "b")
     run(base + ["--threads", "1", "--out", b, "--no-report"])
@@ -134,7 +140,7 @@ def main():
 
     # resume: deleted and corrupted parts are recomputed, the rest reused
     parts = sorted(os.listdir(os.path.join(b, "parts")))
-    check(len(parts) == 6 * RUNS, "one part per data set and run")
+    check(len(parts) == len(DATASETS) * RUNS, "one part per data set and run")
     os.remove(os.path.join(b, "parts", parts[0]))
     with open(os.path.join(b, "parts", parts[1]), "r+b") as f:
         f.seek(100)
@@ -142,7 +148,8 @@ def main():
     with open(os.path.join(b, "parts", parts[2]), "r+b") as f:
         f.truncate(50)
     p = run(base + ["--threads", "2", "--out", b, "--no-report"])
-    check("resuming: %d of %d" % (6 * RUNS - 3, 6 * RUNS) in p.stderr, "resume reuses the intact parts")
+    check("resuming: %d of %d" % (len(DATASETS) * RUNS - 3, len(DATASETS) * RUNS) in p.stderr,
+          "resume reuses the intact parts")
     check("checksum" in p.stderr and "size" in p.stderr, "corrupt and truncated parts are named")
     for name in outputs:
         check(read(os.path.join(a, name)) == read(os.path.join(b, name)), f"{name}: resumed == fresh")

@@ -37,7 +37,7 @@ sys.path.insert(0, os.path.dirname(SCRIPT))
 sys.dont_write_bytecode = True  # leave no __pycache__ in the source tree
 import report  # noqa: E402
 
-LEARNERS = ["ssrl", "surl", "snrl", "reinforce-s", "reinforce-u", "reinforce-n"]
+LEARNERS = list(report.LEARNERS)  # the registry's (include/srl/learners.def)
 CHECKS = []
 
 
@@ -215,10 +215,12 @@ def verdict_combination_rules():
 
 # --------------------------------------------------------------------------- end to end
 
+# Per learner (any other learner of the registry: the defaults); the verdicts below follow.
 ASYMPTOTE = {"ssrl": 0.90, "surl": 0.70, "snrl": 0.30,
              "reinforce-s": 0.50, "reinforce-u": 0.70, "reinforce-n": 0.60}
 TAU = {"ssrl": 300.0, "surl": 150.0, "snrl": 100.0,
        "reinforce-s": 120.0, "reinforce-u": 150.0, "reinforce-n": 80.0}
+DEFAULT_ASYMPTOTE, DEFAULT_TAU = 0.5, 150.0
 
 
 def make_dir(folder, runs, trials, seed=12345, run_sd=0.0, nested_manifest=True):
@@ -229,16 +231,17 @@ def make_dir(folder, runs, trials, seed=12345, run_sd=0.0, nested_manifest=True)
     half = trials // 2
     width = min(1000, half)
     windows = [(0, trials), (half - width, half), (trials - width, trials)]
-    datasets = [(a, s) for a in ("puma", "stanford") for s in ("3x3", "6x3", "6x6")]
+    datasets = [(a, s) for a in report.ARMS for s in report.SHAPES]
     rows, curves = [], []
     for arm, shape in datasets:
         rewards = {}  # learner -> runs x trials
         for learner in LEARNERS:
             t = np.arange(trials) % half
-            base = ASYMPTOTE[learner] - (ASYMPTOTE[learner] - 0.3) * np.exp(-t / TAU[learner])
+            asymptote, tau = ASYMPTOTE.get(learner, DEFAULT_ASYMPTOTE), TAU.get(learner, DEFAULT_TAU)
+            base = asymptote - (asymptote - 0.3) * np.exp(-t / tau)
             r = np.empty((runs, trials))
             for k in range(runs):
-                offset = rng.normal(0.0, run_sd) * (1 - np.exp(-t / TAU[learner])) if run_sd > 0 else 0.0
+                offset = rng.normal(0.0, run_sd) * (1 - np.exp(-t / tau)) if run_sd > 0 else 0.0
                 r[k] = np.clip(base + offset + rng.uniform(-0.05, 0.05, trials), 0.0, 1.0)
             rewards[learner] = r
         for learner in LEARNERS:
@@ -355,6 +358,35 @@ def e2e_numbers_match_independent_computation():
     assert close(float(row[5]), 2 * stats.t.sf(math.sqrt(6), 4), abs_=5e-5), row
 
 
+@check
+def e2e_table1_matches_independent_computation():
+    folder = e2e_folder()
+    text = open(os.path.join(folder, "table1.md"), encoding="utf-8").read()
+    assert text.startswith("# Table 1: mean reward and mean standard deviation of reward, in percent")
+    assert "shared" not in text
+    for arm, shape in E2E["datasets"]:
+        section = text.split(f"\n## {arm} {shape}\n", 1)[1].split("\n## ", 1)[0]
+        for learner in LEARNERS:
+            cells = table_row(section, f"| {learner} |")
+            for w_index, w in enumerate(report.WINDOWS):
+                means = read_runs_means(folder, arm, shape, learner, f"mean_{w}")
+                sds = read_runs_means(folder, arm, shape, learner, f"sd_{w}")
+                r, sd, between = cells[1 + 5 * w_index: 4 + 5 * w_index]
+                assert abs(float(r) - 100 * means.mean()) <= 0.05 + 1e-9, (arm, shape, learner, w, r)
+                assert abs(float(sd) - 100 * sds.mean()) <= 0.05 + 1e-9, (arm, shape, learner, w, sd)
+                assert abs(float(between) - 100 * np.std(means, ddof=1)) <= 0.05 + 1e-9, (arm, shape, learner, w)
+    # a legible paper value of the published Table 1 (Stanford 6x3, SSRL, entire run: r 85.6, sd 2.2),
+    # shown against our r and our between-run sd
+    cells = table_row(text.split("\n## stanford 6x3\n", 1)[1].split("\n## ", 1)[0], "| ssrl |")
+    ours_r, ours_between = float(cells[1]), float(cells[3])
+    assert cells[4].startswith("85.6 (") and cells[5].startswith("2.2 ("), cells
+    assert abs(float(cells[4].split("(")[1].rstrip(")")) - (ours_r - 85.6)) <= 0.1, cells
+    assert abs(float(cells[5].split("(")[1].rstrip(")")) - (ours_between - 2.2)) <= 0.1, cells
+    # no paper value where the paper has none (PUMA 3x3)
+    cells = table_row(text.split("\n## puma 3x3\n", 1)[1].split("\n## ", 1)[0], "| ssrl |")
+    assert cells[4] == cells[5] == "", cells
+
+
 def corrupt_copy(edit):
     tmp = tempfile.TemporaryDirectory(prefix="srl-report-bad-")
     src = e2e_folder()
@@ -409,6 +441,7 @@ def bad_input_is_rejected_naming_file_and_line():
             for n in needles:
                 assert n in proc.stderr, (n, proc.stderr)
             assert not os.path.exists(os.path.join(tmp.name, "stats.md"))
+            assert not os.path.exists(os.path.join(tmp.name, "table1.md"))
 
 
 @check

@@ -33,13 +33,13 @@ inline WindowStats window_stats(const std::vector<double>& r, WindowBounds b) {
     return {mean, b.end - b.begin > 1 ? std::sqrt(ss / (n - 1)) : 0.0};
 }
 
-template <class Agent>
+template <class AgentType>
 bool run_learner(const Dataset& data, std::uint64_t agent_seed, std::vector<double>& rewards, std::string* error) {
-    using T = typename Agent::scalar_type;
+    using T = typename AgentType::scalar_type;
     using tr = scalar_traits<T>;
-    Agent agent(Params<T>{}, agent_seed);
-    typename Agent::state_type state{};
-    typename Agent::action_type target{};
+    AgentType agent(Params<T>{}, agent_seed);
+    typename AgentType::state_type state{};
+    typename AgentType::action_type target{};
     for (std::size_t t = 0; t < data.rows(); ++t) {
         const double* in = data.input_row(t);
         const double* tg = data.target_row(t);
