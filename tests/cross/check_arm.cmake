@@ -1,13 +1,13 @@
-# Cross-compiler checks of the core (issues #2 and #5), run by CTest as
+# Cross-compiler checks of the core, run by CTest as
 #   cmake -DSRL_SOURCE_DIR=<repo> -DWORK_DIR=<scratch dir> -P tests/cross/check_arm.cmake
 #
-# 1. fixed_agent_m0.cpp (the six learners in q16_16 and q4_12) compiled for a Cortex-M0
-#    (-mcpu=cortex-m0 -mthumb -mfloat-abi=soft -O2): the object must reference no soft-float
-#    helper (__aeabi_f*, __aeabi_d*, __aeabi_[u][il]2[fd], libgcc's __addsf3-style names),
-#    no libm function (expf, exp, logf, ...) and no double-precision table of the core.
+# 1. fixed_agent_m0.cpp (the Agent for every rule and noise level, in q16_16 and q4_12)
+#    compiled for a Cortex-M0 (-mcpu=cortex-m0 -mthumb -mfloat-abi=soft -O2): the object must
+#    reference no soft-float helper (__aeabi_f*, __aeabi_d*, __aeabi_[u][il]2[fd], libgcc's
+#    __addsf3-style names), no libm function (expf, exp, logf, ...) and no double-precision table of the core.
 # 2. uses_float.cpp, compiled the same way, must be caught (float and double arithmetic,
 #    an int-to-double conversion, expf): proves the detector works.
-# 3. float_core_m4.cpp (the six learners in float) compiles for a Cortex-M4 without
+# 3. float_core_m4.cpp (the same in float) compiles for a Cortex-M4 without
 #    exceptions or RTTI.
 # When arm-none-eabi-g++ is absent the test is skipped (the message starts with SRL_SKIP,
 # which the test's SKIP_REGULAR_EXPRESSION matches); host/scripts/install-deps.sh test installs it.
@@ -30,7 +30,9 @@ endif()
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(_src "${SRL_SOURCE_DIR}/tests/cross")
 set(_warnings -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Werror -Wno-psabi)
-set(_common -std=c++17 -fno-exceptions -fno-rtti ${_warnings} "-I${SRL_SOURCE_DIR}/include")
+# host/data/include: the registry's data sets (datasets.def, a list with no code), for the shapes.
+set(_common -std=c++17 -fno-exceptions -fno-rtti ${_warnings} "-I${SRL_SOURCE_DIR}/include"
+  "-I${SRL_SOURCE_DIR}/host/data/include")
 set(_m0 -mcpu=cortex-m0 -mthumb -mfloat-abi=soft -O2)
 
 # Compiles SRC into OBJ with the given flags; fails the test with the compiler's output.
@@ -86,7 +88,7 @@ if(_bad)
   string(REPLACE ";" ", " _bad "${_bad}")
   message(FATAL_ERROR "check_arm: FAILED: the fixed-point learners use floating point on a Cortex-M0: ${_bad}")
 endif()
-message(STATUS "check_arm: Agent<q16_16> and Agent<q4_12> (six learners, three shapes) on cortex-m0: "
+message(STATUS "check_arm: Agent<q16_16> and Agent<q4_12> (every learner, the paper's shapes) on cortex-m0: "
                "no soft-float helper, no libm symbol")
 
 # ---- 2. the detector catches a deliberately float-using translation unit
@@ -102,6 +104,6 @@ endforeach()
 string(REPLACE ";" ", " _caught_text "${_caught}")
 message(STATUS "check_arm: negative control caught: ${_caught_text}")
 
-# ---- 3. the float core compiles for a Cortex-M4 (issue #2)
+# ---- 3. the float core compiles for a Cortex-M4
 srl_cross_compile("${_src}/float_core_m4.cpp" "${WORK_DIR}/float_core_m4.o" ${_common} -mcpu=cortex-m4)
-message(STATUS "check_arm: Agent<float> (six learners) compiles for cortex-m4 -fno-exceptions -fno-rtti")
+message(STATUS "check_arm: Agent<float> (every learner) compiles for cortex-m4 -fno-exceptions -fno-rtti")

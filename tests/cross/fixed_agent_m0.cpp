@@ -8,7 +8,8 @@
 #include <array>
 #include <cstdint>
 
-// Every member of every learner, for both formats and the paper's three shapes.
+// Every member of the Agent for every rule and noise level (so of every learner of
+// <srl/learners.def>), for both formats and the paper's shapes (<srl/host/datasets.def>).
 #define SRL_INSTANTIATE(T, In, H, J)                                                  \
     template class srl::Agent<T, In, H, J, srl::Rule::srl, srl::Noise::synapse>;       \
     template class srl::Agent<T, In, H, J, srl::Rule::srl, srl::Noise::unit>;          \
@@ -17,12 +18,10 @@
     template class srl::Agent<T, In, H, J, srl::Rule::reinforce, srl::Noise::unit>;    \
     template class srl::Agent<T, In, H, J, srl::Rule::reinforce, srl::Noise::network>;
 
-SRL_INSTANTIATE(srl::q16_16, 3, 20, 3)
-SRL_INSTANTIATE(srl::q16_16, 6, 7, 3)
-SRL_INSTANTIATE(srl::q16_16, 6, 7, 6)
-SRL_INSTANTIATE(srl::q4_12, 3, 20, 3)
-SRL_INSTANTIATE(srl::q4_12, 6, 7, 3)
-SRL_INSTANTIATE(srl::q4_12, 6, 7, 6)
+#define SRL_SHAPE(in, hidden, out) SRL_INSTANTIATE(srl::q16_16, in, hidden, out)
+#include <srl/host/datasets.def>
+#define SRL_SHAPE(in, hidden, out) SRL_INSTANTIATE(srl::q4_12, in, hidden, out)
+#include <srl/host/datasets.def>
 
 namespace {
 template <class T> T run_trials(std::uint64_t seed, const std::array<T, 6>& x, const std::array<T, 3>& target) {

@@ -1,5 +1,6 @@
-// Compile-only check (tests/cross/check_arm.cmake, issue #2): the floating-point
-// core, all six learners in float, builds for a Cortex-M4 without exceptions or RTTI.
+// Compile-only check (tests/cross/check_arm.cmake): the floating-point core, the Agent
+// for every rule and noise level (every learner) in float, builds for a Cortex-M4 without
+// exceptions or RTTI.
 #include <srl/srl.hpp>
 
 #define SRL_INSTANTIATE(T, In, H, J)                                                  \
@@ -10,9 +11,9 @@
     template class srl::Agent<T, In, H, J, srl::Rule::reinforce, srl::Noise::unit>;    \
     template class srl::Agent<T, In, H, J, srl::Rule::reinforce, srl::Noise::network>;
 
-SRL_INSTANTIATE(float, 3, 20, 3)
-SRL_INSTANTIATE(float, 6, 7, 3)
-SRL_INSTANTIATE(float, 6, 7, 6)
+// The paper's shapes (<srl/host/datasets.def>).
+#define SRL_SHAPE(in, hidden, out) SRL_INSTANTIATE(float, in, hidden, out)
+#include <srl/host/datasets.def>
 
 extern "C" float srl_m4_reward(const float* x, const float* t) {
     srl::SSRL<float, 3, 20, 3> a(srl::Params<float>{}, 1U);
