@@ -1,4 +1,4 @@
-# srl_bench: ns per trial of the six learners x three shapes x each scalar type, next to the
+# srl_bench: ns per trial of every learner x shape x scalar type of the registry, next to the
 # Eigen reference; operation counts and the machine's per-operation costs; the samplers alone.
 # srl_bench_trials: runs N trials of one learner (the callgrind driver of docs/PERFORMANCE.md).
 # Figures only: nothing here is a test (the machines are shared and noisy).
@@ -7,9 +7,11 @@ set(_srl_bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_srl_bench_cfg}}")
 string(STRIP "${_srl_bench_flags}" _srl_bench_flags)
 
 add_executable(srl_bench bench_main.cpp)
-target_link_libraries(srl_bench PRIVATE srl::srl srl_host_data srl_reference CLI11::CLI11 srl_warnings)
+# srl_host_experiment: the registry's scalar types (srl/host/scalars.def).
+target_link_libraries(srl_bench PRIVATE srl::srl srl_host_data srl_host_experiment srl_reference CLI11::CLI11
+  srl_warnings)
 target_compile_definitions(srl_bench PRIVATE
   "SRL_BENCH_FLAGS=\"${_srl_bench_flags}\"" "SRL_BENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
 
 add_executable(srl_bench_trials trials_main.cpp)
-target_link_libraries(srl_bench_trials PRIVATE srl::srl srl_host_data srl_reference srl_warnings)
+target_link_libraries(srl_bench_trials PRIVATE srl::srl srl_host_data srl_host_experiment srl_reference srl_warnings)

@@ -1,6 +1,7 @@
 // What srl_bench and srl_bench_trials share: the learners, shapes and scalar types
-// to measure, the data a trial reads, and one "runner" per implementation that
-// performs N trials (act + reward + learn) exactly as the replication does.
+// to measure (the registry's: learners.def, datasets.def, scalars.def), the data a trial
+// reads, and one "runner" per implementation that performs N trials (act + reward + learn)
+// exactly as the replication does.
 //
 // Both runners start a fresh learner every `rows` trials (one pass over one
 // generated data set, as a replication run does), so a measured trial includes
@@ -8,66 +9,46 @@
 #pragma once
 
 #include <srl/host/dataset.hpp>
+#include <srl/learners.hpp>
 #include <srl/srl.hpp>
-#include <srl_ref/learner.hpp>
-
-#if __has_include(<srl/fixed.hpp>)
-#include <srl/fixed.hpp>
-#define SRL_BENCH_HAS_FIXED 1
-#endif
+#include <srl_ref/model.hpp>
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace srl::bench {
 
 // ------------------------------------------------------------------ what is measured
-template <Rule R, Noise N> struct LearnerTag {
-    static constexpr Rule rule = R;
-    static constexpr Noise noise = N;
-};
+// The learners: srl::for_each_learner and srl::learners (learners.hpp).
 
-inline const char* learner_name(Rule rule, Noise noise) noexcept {
-    if (rule == Rule::srl) return noise == Noise::synapse ? "SSRL" : noise == Noise::unit ? "SURL" : "SNRL";
-    return noise == Noise::synapse ? "REINFORCE S" : noise == Noise::unit ? "REINFORCE U" : "REINFORCE N";
-}
-
-/// The six learners, in the paper's order.
-template <class F> void for_each_learner(F&& f) {
-    f(LearnerTag<Rule::srl, Noise::synapse>{});
-    f(LearnerTag<Rule::srl, Noise::unit>{});
-    f(LearnerTag<Rule::srl, Noise::network>{});
-    f(LearnerTag<Rule::reinforce, Noise::synapse>{});
-    f(LearnerTag<Rule::reinforce, Noise::unit>{});
-    f(LearnerTag<Rule::reinforce, Noise::network>{});
-}
-
-template <std::size_t In, std::size_t H, std::size_t J> struct ShapeTag {
+template <host::Shape D, std::size_t In, std::size_t H, std::size_t J> struct ShapeTag {
     static constexpr std::size_t inputs = In, hidden = H, outputs = J;
-    static constexpr host::Shape data_shape = In == 3 ? host::Shape::s3x3 : (J == 3 ? host::Shape::s6x3 : host::Shape::s6x6);
+    static constexpr host::Shape data_shape = D;
 };
 
-/// The paper's three network shapes (In, H, Out): 3x3 -> 3,20,3; 6x3 -> 6,7,3; 6x6 -> 6,7,6.
+/// The paper's network shapes (datasets.def): 3x3 -> 3,20,3; 6x3 -> 6,7,3; 6x6 -> 6,7,6.
 template <class F> void for_each_shape(F&& f) {
-    f(ShapeTag<3, 20, 3>{});
-    f(ShapeTag<6, 7, 3>{});
-    f(ShapeTag<6, 7, 6>{});
+#define SRL_SHAPE(in, hidden, out) f(ShapeTag<host::Shape::s##in##x##out, in, hidden, out>{});
+#include <srl/host/datasets.def>
 }
+inline constexpr std::size_t shape_count = std::size(host::all_shapes);
 
-/// The scalar types: double, float, and q16_16, q4_12 when the fixed-point traits exist.
+/// The scalar types of scalars.def, called with a value of each.
 template <class F> void for_each_scalar(F&& f) {
-    f(double{});
-    f(float{});
-#ifdef SRL_BENCH_HAS_FIXED
-    f(srl::q16_16{});
-    f(srl::q4_12{});
-#endif
+#define SRL_SCALAR(name, type) f(type{});
+#include <srl/host/scalars.def>
 }
+inline constexpr std::size_t scalar_count = 0
+#define SRL_SCALAR(name, type) +1
+#include <srl/host/scalars.def>
+    ;
 
 template <class T> const char* scalar_name() noexcept { return scalar_traits<T>::name; }
 
@@ -137,10 +118,12 @@ template <class T, std::size_t In, std::size_t J> struct CoreData {
 };
 
 // ------------------------------------------------------------------ runners
-/// The core: srl::Agent<T, In, H, J, R, N>, as srl replicate runs it.
-template <class T, std::size_t In, std::size_t H, std::size_t J, Rule R, Noise N> class CoreRunner {
+/// The core: an srl::Agent (AgentOf<learner, T, In, H, J>), as srl replicate runs it.
+template <class AgentT> class CoreRunner {
+    using T = typename AgentT::scalar_type;
+    static constexpr std::size_t In = AgentT::inputs, J = AgentT::outputs;
+
 public:
-    using AgentT = Agent<T, In, H, J, R, N>;
     explicit CoreRunner(const CoreData<T, In, J>& data) : data_(data) {}
 
     /// `n` trials; the learner restarts (fresh seed) after each pass over the data.
@@ -183,11 +166,16 @@ struct RefData {
     }
 };
 
-/// The Eigen reference (srl::ref::Learner), started from the state of the core's
-/// Agent<double> of the same seed and fed the same standard normals (the core's sampler
-/// on the core's noise stream), so it walks the same trajectory on the same inputs.
+/// The Eigen reference (srl::ref::Model), started from the state of the core's
+/// Agent<double> of the same seed (AgentT) and fed the same standard normals (the core's
+/// sampler on the core's noise stream), so it walks the same trajectory on the same inputs.
 /// A trial: draw S normals, feed them, act, reward, learn.
-template <std::size_t In, std::size_t H, std::size_t J, Rule R, Noise N> class RefRunner {
+template <class AgentT> class RefRunner {
+    static_assert(std::is_same_v<typename AgentT::scalar_type, double>, "RefRunner: the core's Agent<double>");
+    static constexpr std::size_t In = AgentT::inputs, H = AgentT::hidden, J = AgentT::outputs;
+    static constexpr Rule R = AgentT::rule;
+    static constexpr Noise N = AgentT::noise_level;
+
 public:
     explicit RefRunner(const RefData& data)
         : data_(data),
@@ -201,7 +189,7 @@ public:
         for (std::uint64_t t = 0; t < n; ++t) {
             if (!started_ || pos_ == rows) restart();
             const Eigen::VectorXd& o = learner_.act(data_.states[pos_]);
-            const double r = ref::Learner::reward(data_.targets[pos_], o);
+            const double r = ref::Model::reward(data_.targets[pos_], o);
             learner_.learn(r);
             Xoshiro128ss g = rng_;  // a local copy, as Agent::draw_noise draws (state in registers)
             for (Eigen::Index s = 0; s < z_.size(); ++s) z_(s) = ziggurat::standard_normal<double>(g);
@@ -215,7 +203,6 @@ public:
 
 private:
     void restart() {
-        using AgentT = Agent<double, In, H, J, R, N>;
         const AgentT agent(Params<double>{}, ++seed_);
         const typename AgentT::Snapshot st = agent.snapshot();
         constexpr auto I = static_cast<Eigen::Index>(In + 1);
@@ -247,7 +234,7 @@ private:
     }
 
     const RefData& data_;
-    ref::Learner learner_;
+    ref::Model learner_;
     Eigen::VectorXd z_;
     Xoshiro128ss rng_{std::uint64_t{0}};
     std::size_t pos_ = 0;

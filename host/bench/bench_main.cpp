@@ -1,9 +1,9 @@
-// srl_bench: how fast the six learners run on this machine, and how far that is from
+// srl_bench: how fast the learners run on this machine, and how far that is from
 // what the machine's own arithmetic would allow.
 //
 // For every learner x network shape x scalar type it reports nanoseconds per trial
 // (act + reward + learn, one thread) on a generated PUMA data set, next to the Eigen
-// reference (srl::ref::Learner) measured in the same run on the same inputs; an
+// reference (srl::ref::Model) measured in the same run on the same inputs; an
 // operation count per trial derived from the dimensions (bench_common.hpp states the
 // formulas) with the time this machine's measured per-operation costs would give; the
 // samplers alone; and what the figures imply for the full replication grid.
@@ -282,7 +282,7 @@ template <class V, class Gen, class Draw> Timing per_draw_local(Gen& gen, Draw&&
 }
 
 // ------------------------------------------------------------------ learners
-constexpr std::size_t shape_count = 3, learner_total = 6, max_scalars = 4;
+constexpr std::size_t arm_count = std::size(host::all_arms);
 
 struct Cell {
     bool measured = false;
@@ -292,14 +292,11 @@ struct Cell {
 struct Results {
     std::vector<std::string> scalars;
     std::vector<Primitives> prims;                                   // per scalar
-    Cell ref[shape_count][learner_total];                            // the Eigen reference
-    Cell core[shape_count][learner_total][max_scalars];              // per scalar
+    Cell ref[shape_count][learner_count];                            // the Eigen reference
+    Cell core[shape_count][learner_count][scalar_count];             // per scalar
     std::string shape_name[shape_count];
     std::size_t dims[shape_count][3]{};
-    std::string learner[learner_total];
-    Rule rule[learner_total]{};
-    Noise noise[learner_total]{};
-    double gen_ms[2][shape_count]{};  // generate() of one 20,000-row data set, per arm and shape
+    double gen_ms[arm_count][shape_count]{};  // generate() of one 20,000-row data set, per arm and shape
 };
 
 template <class Runner> Timing time_runner(Runner& runner, const Options& opt, const char* what) {
@@ -322,30 +319,25 @@ void measure_learners(Results& res, const Options& opt) {
         res.dims[si][2] = J;
         const host::Dataset data = bench_dataset(S::data_shape, opt.rows);
         const RefData ref_data(data);
-        std::size_t li = 0;
-        for_each_learner([&](auto tag) {
-            using L = decltype(tag);
-            res.learner[li] = learner_name(L::rule, L::noise);
-            res.rule[li] = L::rule;
-            res.noise[li] = L::noise;
-            RefRunner<In, H, J, L::rule, L::noise> runner(ref_data);
-            const std::string what = res.learner[li] + " " + res.shape_name[si] + " ref";
+        for_each_learner([&](auto id) {
+            constexpr LearnerId L = decltype(id)::value;
+            constexpr std::size_t li = static_cast<std::size_t>(L);
+            RefRunner<AgentOf<L, double, In, H, J>> runner(ref_data);
+            const std::string what = std::string(learners[li].name) + " " + res.shape_name[si] + " ref";
             res.ref[si][li] = {true, time_runner(runner, opt, what.c_str())};
             std::fprintf(stderr, ".");
-            ++li;
         });
         std::size_t ti = 0;
         for_each_scalar([&](auto zero) {
             using T = decltype(zero);
             const CoreData<T, In, J> core_data(data);
-            std::size_t lj = 0;
-            for_each_learner([&](auto tag) {
-                using L = decltype(tag);
-                CoreRunner<T, In, H, J, L::rule, L::noise> runner(core_data);
-                const std::string what = res.learner[lj] + " " + res.shape_name[si] + " " + scalar_name<T>();
+            for_each_learner([&](auto id) {
+                constexpr LearnerId L = decltype(id)::value;
+                constexpr std::size_t lj = static_cast<std::size_t>(L);
+                CoreRunner<AgentOf<L, T, In, H, J>> runner(core_data);
+                const std::string what = std::string(learners[lj].name) + " " + res.shape_name[si] + " " + scalar_name<T>();
                 res.core[si][lj][ti] = {true, time_runner(runner, opt, what.c_str())};
                 std::fprintf(stderr, ".");
-                ++lj;
             });
             ++ti;
         });
@@ -355,14 +347,12 @@ void measure_learners(Results& res, const Options& opt) {
 }
 
 void measure_generation(Results& res) {
-    const host::Arm arms[2] = {host::Arm::puma, host::Arm::stanford};
-    const host::Shape shapes[shape_count] = {host::Shape::s3x3, host::Shape::s6x3, host::Shape::s6x6};
-    for (std::size_t a = 0; a < 2; ++a) {
+    for (std::size_t a = 0; a < arm_count; ++a) {
         for (std::size_t s = 0; s < shape_count; ++s) {
             std::vector<double> ms;
             for (std::size_t r = 0; r < 3; ++r) {
                 const double t0 = cpu_now();
-                const host::Dataset d = host::generate(arms[a], shapes[s], 20000, 1, r);
+                const host::Dataset d = host::generate(host::all_arms[a], host::all_shapes[s], 20000, 1, r);
                 keep(d.data()[0]);
                 ms.push_back((cpu_now() - t0) * 1e3);
             }
@@ -396,13 +386,9 @@ void print_header(const Options& opt) {
                 std::thread::hardware_concurrency());
     std::printf("- load average at start: %s\n", load_average().c_str());
     std::printf("- compiler: %s, build type %s, flags `%s`\n", __VERSION__, SRL_BENCH_BUILD_TYPE, SRL_BENCH_FLAGS);
-    std::printf("- srl %s; fixed point: %s\n", srl::version::string,
-#ifdef SRL_BENCH_HAS_FIXED
-                "q16_16, q4_12 measured"
-#else
-                "not available (srl/fixed.hpp missing)"
-#endif
-    );
+    std::string scalars;
+    for_each_scalar([&](auto zero) { scalars += (scalars.empty() ? "" : ", ") + std::string(scalar_name<decltype(zero)>()); });
+    std::printf("- srl %s; scalars: %s\n", srl::version::string, scalars.c_str());
     std::printf("- method: one thread; median of %d repetitions of ~%.3g s each, thread CPU time; "
                 "data: PUMA, seed 1, run 0, %zu rows, a fresh learner every %zu trials\n\n",
                 opt.reps, opt.seconds, opt.rows, opt.rows);
@@ -443,28 +429,17 @@ void print_samplers(const Options& opt) {
         Xoshiro128ss g(std::uint64_t{7});
         row("srl::Xoshiro128ss::next() (32 random bits)", per_draw_local<std::uint32_t>(g, [](Xoshiro128ss& r) { return r.next(); }, opt));
     }
-    {
+    for_each_scalar([&](auto zero) {
+        using T = decltype(zero);
         Xoshiro128ss g(std::uint64_t{7});
-        row("srl::ziggurat::standard_normal<double>",
-            per_draw_local<double>(g, [](Xoshiro128ss& r) { return ziggurat::standard_normal<double>(r); }, opt));
-    }
-    {
-        Xoshiro128ss g(std::uint64_t{7});
-        row("srl::ziggurat::standard_normal<float>",
-            per_draw_local<float>(g, [](Xoshiro128ss& r) { return ziggurat::standard_normal<float>(r); }, opt));
-    }
-#ifdef SRL_BENCH_HAS_FIXED
-    {
-        Xoshiro128ss g(std::uint64_t{7});
-        row("srl::ziggurat::standard_normal_fixed<q16_16>",
-            per_draw_local<q16_16>(g, [](Xoshiro128ss& r) { return ziggurat::standard_normal_fixed<q16_16>(r); }, opt));
-    }
-    {
-        Xoshiro128ss g(std::uint64_t{7});
-        row("srl::ziggurat::standard_normal_fixed<q4_12>",
-            per_draw_local<q4_12>(g, [](Xoshiro128ss& r) { return ziggurat::standard_normal_fixed<q4_12>(r); }, opt));
-    }
-#endif
+        if constexpr (std::is_floating_point_v<T>) {
+            row(("srl::ziggurat::standard_normal<" + std::string(scalar_name<T>()) + ">").c_str(),
+                per_draw_local<T>(g, [](Xoshiro128ss& r) { return ziggurat::standard_normal<T>(r); }, opt));
+        } else {
+            row(("srl::ziggurat::standard_normal_fixed<" + std::string(scalar_name<T>()) + ">").c_str(),
+                per_draw_local<T>(g, [](Xoshiro128ss& r) { return ziggurat::standard_normal_fixed<T>(r); }, opt));
+        }
+    });
     {
         std::mt19937 mt(7);
         row("std::mt19937 () (32 random bits)", per_draw<std::uint32_t>([&] { return static_cast<std::uint32_t>(mt()); }, opt));
@@ -495,7 +470,7 @@ void print_learners(const Results& res) {
     const std::size_t ns = res.scalars.size();
     std::printf("## ns per trial (act + reward + learn), and speed-up over the Eigen reference\n\n");
     std::printf("\"x ref\" = reference ns / core ns, both measured in this run on the same inputs "
-                "(the reference: srl::ref::Learner in double, fed the same noise).\n\n");
+                "(the reference: srl::ref::Model in double, fed the same noise).\n\n");
     std::printf("| shape (In,H,Out) | learner | S | Eigen ref |");
     for (const std::string& s : res.scalars) std::printf(" %s | x ref |", s.c_str());
     std::printf("\n|---|---|---:|---:|");
@@ -504,11 +479,11 @@ void print_learners(const Results& res) {
     double worst_spread = 0;
     std::vector<double> spreads;
     for (std::size_t s = 0; s < shape_count; ++s) {
-        for (std::size_t l = 0; l < learner_total; ++l) {
+        for (std::size_t l = 0; l < learner_count; ++l) {
             const Cell& r = res.ref[s][l];
             std::printf("| %s (%zu,%zu,%zu) | %s | %zu | %.0f |", res.shape_name[s].c_str(), res.dims[s][0],
-                        res.dims[s][1], res.dims[s][2], res.learner[l].c_str(),
-                        sigma_count(res.noise[l], res.dims[s][1], res.dims[s][2]), r.t.median);
+                        res.dims[s][1], res.dims[s][2], learners[l].name,
+                        sigma_count(learners[l].noise, res.dims[s][1], res.dims[s][2]), r.t.median);
             spreads.push_back(r.t.spread());
             for (std::size_t t = 0; t < ns; ++t) {
                 const Cell& c = res.core[s][l][t];
@@ -538,9 +513,10 @@ void print_limits(const Results& res) {
     for (std::size_t t = 0; t < res.scalars.size(); ++t) std::printf("---:|---:|");
     std::printf("\n");
     for (std::size_t s = 0; s < shape_count; ++s) {
-        for (std::size_t l = 0; l < learner_total; ++l) {
-            const OpCount c = op_count(res.rule[l], res.noise[l], res.dims[s][0], res.dims[s][1], res.dims[s][2]);
-            std::printf("| %s | %s | %zu | %zu | %zu | %zu | %zu |", res.shape_name[s].c_str(), res.learner[l].c_str(),
+        for (std::size_t l = 0; l < learner_count; ++l) {
+            const OpCount c =
+                op_count(learners[l].rule, learners[l].noise, res.dims[s][0], res.dims[s][1], res.dims[s][2]);
+            std::printf("| %s | %s | %zu | %zu | %zu | %zu | %zu |", res.shape_name[s].c_str(), learners[l].name,
                         c.mul, c.add, c.div, c.logistic, c.gauss);
             for (std::size_t t = 0; t < res.scalars.size(); ++t) {
                 const double lo = limit_ns(c, res.prims[t], false);
@@ -554,28 +530,38 @@ void print_limits(const Results& res) {
 }
 
 void print_grid(const Results& res) {
-    // The paper's grid: 2 arms x 3 shapes x 50 runs x 20,000 trials x 6 learners = 36 M trials.
-    constexpr double runs = 50, trials = 20000, arms = 2, cores = 2;
+    // The paper's grid: every arm x shape x 50 runs x 20,000 trials x learner.
+    constexpr double runs = 50, trials = 20000, arms = arm_count, cores = 2;
+    constexpr double grid_trials = arms * shape_count * runs * trials * learner_count;
     double gen_s = 0;
-    for (std::size_t a = 0; a < 2; ++a)
-        for (std::size_t s = 0; s < shape_count; ++s) gen_s += res.gen_ms[a][s] * 1e-3 * runs;
+    std::string per_set;  // PUMA 3x3/6x3/6x6 a/b/c ms, Stanford d/e/f ms
+    for (std::size_t a = 0; a < arm_count; ++a) {
+        std::string shapes, ms;
+        for (std::size_t s = 0; s < shape_count; ++s) {
+            gen_s += res.gen_ms[a][s] * 1e-3 * runs;
+            shapes += (s ? "/" : "") + std::string(host::to_string(host::all_shapes[s]));
+            ms += (s ? "/" : "") + fmt("%.1f", res.gen_ms[a][s]);
+        }
+        per_set += (a ? ", " : "") + std::string(host::display_name(host::all_arms[a])) + " " +
+                   (a ? "" : shapes + " ") + ms + " ms";
+    }
     std::printf("## What this means for the replication grid\n\n");
-    std::printf("Grid: 2 arms x 3 shapes x 50 runs x 20,000 trials x 6 learners = 36 M trials; target: "
+    std::printf("Grid: %zu arms x %zu shapes x 50 runs x 20,000 trials x %zu learners = %.0f M trials; target: "
                 "under 20 s wall on 2 cores, i.e. 40 core-s, %.0f ns per trial on average including the data "
-                "generation. Generating the 300 data sets (20,000 rows each) costs %.2f core-s here "
-                "(per data set: PUMA 3x3/6x3/6x6 %.1f/%.1f/%.1f ms, Stanford %.1f/%.1f/%.1f ms). "
+                "generation. Generating the %.0f data sets (20,000 rows each) costs %.2f core-s here "
+                "(per data set: %s). "
                 "Projection = trials x measured ns + generation, divided by 2 cores (perfect scaling, "
                 "no part-file or report time).\n\n",
-                40e9 / (arms * 3 * runs * trials * 6), gen_s, res.gen_ms[0][0], res.gen_ms[0][1], res.gen_ms[0][2],
-                res.gen_ms[1][0], res.gen_ms[1][1], res.gen_ms[1][2]);
+                arm_count, shape_count, learner_count, grid_trials / 1e6, 40e9 / grid_trials,
+                arms * shape_count * runs, gen_s, per_set.c_str());
     std::printf("| implementation | mean ns per trial | learners core-s | projected wall on 2 cores |\n");
     std::printf("|---|---:|---:|---:|\n");
     auto row = [&](const std::string& name, auto&& cell) {
         double sum_ns = 0;
         for (std::size_t s = 0; s < shape_count; ++s)
-            for (std::size_t l = 0; l < learner_total; ++l) sum_ns += cell(s, l);
+            for (std::size_t l = 0; l < learner_count; ++l) sum_ns += cell(s, l);
         const double core_s = sum_ns * 1e-9 * arms * runs * trials;
-        std::printf("| %s | %.0f | %.1f | %.1f s |\n", name.c_str(), sum_ns / static_cast<double>(shape_count * learner_total), core_s,
+        std::printf("| %s | %.0f | %.1f | %.1f s |\n", name.c_str(), sum_ns / static_cast<double>(shape_count * learner_count), core_s,
                     (core_s + gen_s) / cores);
     };
     row("Eigen reference", [&](std::size_t s, std::size_t l) { return res.ref[s][l].t.median; });
@@ -587,7 +573,7 @@ void print_grid(const Results& res) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"srl_bench: ns per trial of the six learners vs the Eigen reference, operation counts, "
+    CLI::App app{"srl_bench: ns per trial of the learners vs the Eigen reference, operation counts, "
                  "the machine's limits and the samplers (figures only; Markdown on stdout)"};
     Options opt;
     app.add_option("--reps", opt.reps, "repetitions per figure (the median is printed)")

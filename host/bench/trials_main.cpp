@@ -6,9 +6,9 @@
 // set generation, the program start) and of the machine's load. host/scripts/callgrind.sh
 // does exactly that.
 //
-//   learner  ssrl | surl | snrl | reinforce-s | reinforce-u | reinforce-n
-//   shape    3x3 (3,20,3) | 6x3 (6,7,3) | 6x6 (6,7,6)
-//   scalar   double | float | q16_16 | q4_12 (when built with fixed point) | ref (the Eigen reference)
+//   learner  a learner's slug (learners.def): ssrl, reinforce-s, ...
+//   shape    a data set's shape (datasets.def): 3x3 (network 3,20,3), 6x3 (6,7,3), 6x6 (6,7,6)
+//   scalar   a scalar of scalars.def (double, float, q16_16, ...) or ref (the Eigen reference)
 #include "bench_common.hpp"
 
 #include <cstdio>
@@ -22,27 +22,32 @@ using namespace srl::bench;
 
 constexpr std::size_t rows = 20000;
 
+// "a | b | c": the names that `each` passes to its argument.
+template <class F> std::string join(F&& each) {
+    std::string s;
+    each([&](const std::string& name) { s += (s.empty() ? "" : " | ") + name; });
+    return s;
+}
+
 int usage(const char* why) {
+    const std::string learner_list = join([](auto add) {
+        for (const LearnerInfo& l : learners) add(l.slug);
+    });
+    const std::string shape_list = join([](auto add) {
+        for_each_shape([&](auto s) { add(std::string(host::to_string(decltype(s)::data_shape))); });
+    });
+    const std::string scalar_list = join([](auto add) {
+        for_each_scalar([&](auto zero) { add(scalar_name<decltype(zero)>()); });
+    });
     std::fprintf(stderr,
                  "srl_bench_trials: %s\n"
                  "usage: srl_bench_trials <learner> <shape> <scalar> <trials>\n"
-                 "  learner  ssrl | surl | snrl | reinforce-s | reinforce-u | reinforce-n\n"
-                 "  shape    3x3 | 6x3 | 6x6\n"
-                 "  scalar   double | float%s | ref\n"
+                 "  learner  %s\n"
+                 "  shape    %s\n"
+                 "  scalar   %s | ref\n"
                  "  trials   a positive integer\n",
-                 why,
-#ifdef SRL_BENCH_HAS_FIXED
-                 " | q16_16 | q4_12"
-#else
-                 ""
-#endif
-    );
+                 why, learner_list.c_str(), shape_list.c_str(), scalar_list.c_str());
     return 2;
-}
-
-const char* learner_key(Rule rule, Noise noise) noexcept {
-    if (rule == Rule::srl) return noise == Noise::synapse ? "ssrl" : noise == Noise::unit ? "surl" : "snrl";
-    return noise == Noise::synapse ? "reinforce-s" : noise == Noise::unit ? "reinforce-u" : "reinforce-n";
 }
 
 }  // namespace
@@ -58,11 +63,8 @@ int main(int argc, char** argv) {
 
     bool learner_known = false, shape_known = false, scalar_known = (scalar == "ref");
     for_each_scalar([&](auto zero) { scalar_known |= scalar == scalar_name<decltype(zero)>(); });
-    for_each_learner([&](auto tag) { learner_known |= learner == learner_key(decltype(tag)::rule, decltype(tag)::noise); });
-    for_each_shape([&](auto s) {
-        using S = decltype(s);
-        shape_known |= shape == std::to_string(S::inputs) + "x" + std::to_string(S::outputs);
-    });
+    for (const LearnerInfo& l : learners) learner_known |= learner == l.slug;
+    for_each_shape([&](auto s) { shape_known |= shape == host::to_string(decltype(s)::data_shape); });
     if (!learner_known) return usage(("unknown learner '" + learner + "'").c_str());
     if (!shape_known) return usage(("unknown shape '" + shape + "'").c_str());
     if (!scalar_known) return usage(("unknown scalar '" + scalar + "'").c_str());
@@ -72,14 +74,14 @@ int main(int argc, char** argv) {
     for_each_shape([&](auto s) {
         using S = decltype(s);
         constexpr std::size_t In = S::inputs, H = S::hidden, J = S::outputs;
-        if (shape != std::to_string(In) + "x" + std::to_string(J)) return;
+        if (shape != host::to_string(S::data_shape)) return;
         const host::Dataset data = bench_dataset(S::data_shape, rows);
-        for_each_learner([&](auto tag) {
-            using L = decltype(tag);
-            if (learner != learner_key(L::rule, L::noise)) return;
+        for_each_learner([&](auto id) {
+            constexpr LearnerId L = decltype(id)::value;
+            if (learner != learner_info(L).slug) return;
             if (scalar == "ref") {
                 const RefData ref_data(data);
-                RefRunner<In, H, J, L::rule, L::noise> runner(ref_data);
+                RefRunner<AgentOf<L, double, In, H, J>> runner(ref_data);
                 runner.run(trials);
                 ok = runner.ok();
                 error = runner.error();
@@ -89,7 +91,7 @@ int main(int argc, char** argv) {
                 using T = decltype(zero);
                 if (scalar != scalar_name<T>()) return;
                 const CoreData<T, In, J> core_data(data);
-                CoreRunner<T, In, H, J, L::rule, L::noise> runner(core_data);
+                CoreRunner<AgentOf<L, T, In, H, J>> runner(core_data);
                 runner.run(trials);
                 ok = runner.ok();
                 error = runner.error();
