@@ -131,11 +131,7 @@ foreach(_case
     TIMEOUT 120)
 endforeach()
 
-if(EXISTS "${PROJECT_SOURCE_DIR}/include/srl/agent.hpp")
-  add_subdirectory(app)
-else()
-  message(STATUS "firmware/: include/srl/agent.hpp does not exist yet: skipping the example application")
-endif()
+add_subdirectory(app)
 
 # Footprint and instruction-count benchmark firmware (host/scripts/footprint.sh turns it on).
 option(SRL_FW_BENCH "Build the footprint/cost benchmark firmware (firmware/bench)" OFF)

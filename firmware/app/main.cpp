@@ -10,7 +10,7 @@
 // that cannot be opened.
 //
 // Build-time choices (compile definitions set by firmware/app/CMakeLists.txt):
-//   SRL_FW_LEARNER  SSRL, SURL, SNRL, ReinforceS, ReinforceU or ReinforceN
+//   SRL_FW_LEARNER  a learner's alias in <srl/learners.def> (SSRL, ReinforceS, ...)
 //   SRL_FW_SCALAR   the scalar type (float, double, ...)
 //   SRL_FW_IN, SRL_FW_HIDDEN, SRL_FW_OUT   the network shape
 #include <cstdint>
@@ -30,12 +30,12 @@
 namespace {
 
 using Scalar = SRL_FW_SCALAR;
-using Learner = srl::SRL_FW_LEARNER<Scalar, SRL_FW_IN, SRL_FW_HIDDEN, SRL_FW_OUT>;
+using AgentType = srl::SRL_FW_LEARNER<Scalar, SRL_FW_IN, SRL_FW_HIDDEN, SRL_FW_OUT>;
 constexpr const char* learner_name = SRL_FW_STRINGIFY(SRL_FW_LEARNER);
 
 // The Agent lives in static storage (so it shows in .bss), built at run time with the
 // seed from the command line.
-alignas(Learner) unsigned char agent_storage[sizeof(Learner)];
+alignas(AgentType) unsigned char agent_storage[sizeof(AgentType)];
 
 bool starts_with(const char* s, const char* prefix) {
     while (*prefix != '\0') {
@@ -114,7 +114,7 @@ int main() {
     }
 
     const srl::Params<Scalar> params{};
-    Learner* agent = ::new (static_cast<void*>(agent_storage)) Learner(params, seed);
+    AgentType* agent = ::new (static_cast<void*>(agent_storage)) AgentType(params, seed);
     srl_io::CsvReader<srl_fw::InputFile> csv(data);
     const srl_io::TraceResult result = srl_io::run_trace(*agent, learner_name, seed, csv, out, trials);
     out.close();
@@ -133,7 +133,7 @@ int main() {
         .str("> ")
         .dec(result.rows)
         .str(" trials; Agent ")
-        .dec(sizeof(Learner))
+        .dec(sizeof(AgentType))
         .str(" B, static RAM ")
         .dec(srl_fw::static_ram_bytes())
         .str(" B, stack peak ")

@@ -20,7 +20,8 @@ if(NOT _variants)
   set(_variants "${SRL_FW_LEARNER}:${SRL_FW_SCALAR}")
 endif()
 
-set(_learners SSRL SURL SNRL ReinforceS ReinforceU ReinforceN)
+include("${PROJECT_SOURCE_DIR}/cmake/registry.cmake")
+srl_registry_learners(_learners)
 string(REGEX MATCH "^([0-9]+)x([0-9]+)x([0-9]+)$" _ok "${SRL_FW_SHAPE}")
 set(_shape_defs "SRL_FW_IN=${CMAKE_MATCH_1}" "SRL_FW_HIDDEN=${CMAKE_MATCH_2}" "SRL_FW_OUT=${CMAKE_MATCH_3}")
 

@@ -46,18 +46,18 @@ namespace {
 
 using Scalar = SRL_FW_SCALAR;
 using tr = srl::scalar_traits<Scalar>;
-using Learner = srl::SRL_FW_LEARNER<Scalar, SRL_FW_IN, SRL_FW_HIDDEN, SRL_FW_OUT>;
+using AgentType = srl::SRL_FW_LEARNER<Scalar, SRL_FW_IN, SRL_FW_HIDDEN, SRL_FW_OUT>;
 constexpr const char* learner_name = SRL_FW_STRINGIFY(SRL_FW_LEARNER);
 constexpr std::size_t data_rows = 128;
 
 using srl_fw::bench::SysTick;
 using srl_fw::bench::TickSum;
 
-alignas(Learner) unsigned char agent_storage[sizeof(Learner)];
+alignas(AgentType) unsigned char agent_storage[sizeof(AgentType)];
 
 struct Row {
-    Learner::state_type state;
-    Learner::action_type target;
+    AgentType::state_type state;
+    AgentType::action_type target;
 };
 Row data[data_rows];
 
@@ -101,8 +101,8 @@ template <class Step> __attribute__((always_inline)) inline TrialCount run_passe
 }
 
 // Whole trials: act(), the reward, learn().
-__attribute__((noinline)) TrialCount run_trials(Learner& agent, std::uint32_t passes) {
-    Learner::action_type action{};
+__attribute__((noinline)) TrialCount run_trials(AgentType& agent, std::uint32_t passes) {
+    AgentType::action_type action{};
     return run_passes(passes, [&](const Row& row) {
         return agent.act(row.state, action) == srl::Status::ok &&
                agent.learn(srl::reward(row.target, action)) == srl::Status::ok;
@@ -110,8 +110,8 @@ __attribute__((noinline)) TrialCount run_trials(Learner& agent, std::uint32_t pa
 }
 
 // The forward pass alone.
-__attribute__((noinline)) TrialCount run_acts(Learner& agent, std::uint32_t passes) {
-    Learner::action_type action{};
+__attribute__((noinline)) TrialCount run_acts(AgentType& agent, std::uint32_t passes) {
+    AgentType::action_type action{};
     return run_passes(passes, [&](const Row& row) { return agent.act(row.state, action) == srl::Status::ok; });
 }
 
@@ -228,7 +228,7 @@ int main() {
     line.str("fw_bench 1 learner=").str(learner_name).str(" scalar=").str(tr::name).str(" shape=")
         .dec(SRL_FW_IN).put('x').dec(SRL_FW_HIDDEN).put('x').dec(SRL_FW_OUT);
     emit(out, line);
-    line.str("sizes agent=").dec(sizeof(Learner)).str(" snapshot=").dec(sizeof(Learner::Snapshot))
+    line.str("sizes agent=").dec(sizeof(AgentType)).str(" snapshot=").dec(sizeof(AgentType::Snapshot))
         .str(" static_ram=").dec(srl_fw::static_ram_bytes());
     emit(out, line);
 
@@ -247,7 +247,7 @@ int main() {
 
     make_data(12345U);
     const srl::Params<Scalar> params{};
-    Learner* agent = ::new (static_cast<void*>(agent_storage)) Learner(params, seed);
+    AgentType* agent = ::new (static_cast<void*>(agent_storage)) AgentType(params, seed);
     paint_free_stack();
     const std::uint32_t* const sp = stack_pointer();
     const TrialCount count = run_trials(*agent, trials / static_cast<std::uint32_t>(data_rows));
