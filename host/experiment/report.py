@@ -86,16 +86,17 @@ Degenerate input (a clear note, never a crash):
 Input checks: exact headers, field counts, known arm/shape/learner names, integer runs
 0..R-1 (R from manifest.json), finite rewards in [0, 1], sorted order (arm, shape,
 learner in the registry's order, run), every data set complete (every learner x R runs),
-curves.csv with trials 0..T-1 per data set, its
-_ma100 columns equal to the trailing 100-trial mean of its per-trial columns, and its
-window means equal to runs.csv's means averaged over runs (both to 1e-5). A failed check
-stops with an error naming the file and line (exit status 2). A subset of the six data sets
-is accepted if runs.csv and curves.csv hold the same ones.
+curves.csv with trials 0..T-1 per data set, its _ma100 columns equal to the trailing
+100-trial mean of its per-trial columns, and its window means equal to runs.csv's means
+averaged over runs (both to 1e-5). A failed check stops with an error naming the file and
+line (exit status 2). A subset of the data sets is accepted if runs.csv and curves.csv hold
+the same ones.
 
-Figures. figure1: the six learners' per-trial reward averaged over runs, drawn as its
+Figures. figure1: every learner's per-trial reward averaged over runs, drawn as its
 trailing 100-trial moving average (curves.csv _ma100: the mean of trials t-99..t, fewer at
 the start), dark/light blue SSRL/REINFORCE S, dark/light green SURL/REINFORCE U, dark/light
-red SNRL/REINFORCE N, dashed line at the change (trial T//2). figure2: box plots (median,
+red SNRL/REINFORCE N (any other learner in another colour, OTHER_COLOURS), dashed line at
+the change (trial T//2). figure2: box plots (median,
 quartiles, whiskers at 1.5 IQR, outliers as circles) of the runs' mean reward, SSRL vs
 REINFORCE S, per window. 8 x 5 in at 120 dpi.
 """
@@ -132,10 +133,13 @@ RUNS_HEADER = ["arm", "shape", "learner", "run", "mean_entire", "sd_entire", "me
                "mean_post", "sd_post"]
 CURVES_HEADER = ["arm", "shape", "trial"] + list(LEARNERS) + [l + "_ma100" for l in LEARNERS]
 # Colours as in the paper's Figure 1: dark/light blue, green, red for S*RL / REINFORCE; any
-# other learner takes the next colour of matplotlib's cycle.
+# other learner of the registry takes the next of OTHER_COLOURS, in registry order.
 COLOURS = {"ssrl": "#0b3d91", "reinforce-s": "#74b3f0",
            "surl": "#0a6b1f", "reinforce-u": "#8fd68a",
            "snrl": "#9e0f0f", "reinforce-n": "#f28b82"}
+OTHER_COLOURS = ("tab:purple", "tab:orange", "tab:brown", "tab:gray", "tab:olive", "tab:cyan", "tab:pink")
+COLOURS.update({l: OTHER_COLOURS[i % len(OTHER_COLOURS)]
+                for i, l in enumerate(l for l in LEARNERS if l not in COLOURS)})
 # Figure 1 draws the H1 pairs first, in the paper's order, then any other learner.
 FIGURE1_ORDER = tuple(l for pair in H1_PAIRS for l in pair) + \
     tuple(l for l in LEARNERS if not any(l in pair for pair in H1_PAIRS))
@@ -792,7 +796,7 @@ def figure1(path, key, curve, runs, trials):
     fig, ax = plt.subplots(figsize=(8, 5))
     x = np.arange(trials)
     for l in FIGURE1_ORDER:
-        ax.plot(x, curve["ma100"][l], color=COLOURS.get(l), lw=1.1, label=LEARNER_NAMES[l])
+        ax.plot(x, curve["ma100"][l], color=COLOURS[l], lw=1.1, label=LEARNER_NAMES[l])
     ax.axvline(trials // 2, color="0.35", ls="--", lw=1.0, label=f"change (trial {trials // 2})")
     ax.set_xlim(0, trials - 1)
     ax.set_xlabel("trial")

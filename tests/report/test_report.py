@@ -420,7 +420,7 @@ def bad_input_is_rejected_naming_file_and_line():
          ["runs.csv line 3", "out of order"]),
         (lambda d: edit_lines(os.path.join(d, "curves.csv"),
                               lambda L: L[:501] + [L[501].rsplit(",", 1)[0] + ",0.12345678"] + L[502:]),
-         ["curves.csv line 502", "reinforce-n_ma100"]),
+         ["curves.csv line 502", LEARNERS[-1] + "_ma100"]),
         (lambda d: edit_lines(os.path.join(d, "curves.csv"), lambda L: L[:100] + L[101:]),
          ["curves.csv line 101", "expected 99"]),
         (lambda d: json.dump({"runs": 4, "trials": 2000, "scalar": "double", "seed": 1},

@@ -80,15 +80,6 @@ std::size_t target_count(Shape shape) noexcept {
     return 0;
 }
 
-std::size_t hidden_count(Shape shape) noexcept {
-    switch (shape) {
-#define SRL_SHAPE(in, hidden, out) \
-    case Shape::s##in##x##out: return hidden;
-#include <srl/host/datasets.def>
-    }
-    return 0;
-}
-
 std::vector<std::string_view> input_names(Shape shape) {
     if (shape == Shape::s3x3) return {"x", "y", "z"};
     return {"x", "y", "z", "roll", "pitch", "yaw"};

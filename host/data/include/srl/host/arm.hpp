@@ -42,7 +42,6 @@ std::optional<Shape> parse_shape(std::string_view name, std::string* error = nul
 
 std::size_t input_count(Shape shape) noexcept;   // 3 or 6
 std::size_t target_count(Shape shape) noexcept;  // 3 or 6
-std::size_t hidden_count(Shape shape) noexcept;  // the authors' hidden units: 3x3 -> 20, 6x3 and 6x6 -> 7
 
 // Column names: inputs x,y,z[,roll,pitch,yaw]; targets t1,t2,t3 (PUMA) or t1,t2,d3
 // (Stanford), followed by t4,t5,t6 for 6x6.
