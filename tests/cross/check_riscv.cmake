@@ -39,7 +39,8 @@ include("${CMAKE_CURRENT_LIST_DIR}/symbols.cmake")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(_src "${SRL_SOURCE_DIR}/tests/cross")
 set(_warnings -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Werror)
-set(_common -std=c++17 -fno-exceptions -fno-rtti ${_warnings} ${_system} "-I${SRL_SOURCE_DIR}/include" -O2)
+set(_common -std=c++17 -fno-exceptions -fno-rtti ${_warnings} ${_system} "-I${SRL_SOURCE_DIR}/include"
+  "-I${SRL_SOURCE_DIR}/host/data/include" -O2)  # host/data/include: the registry's data sets (datasets.def)
 set(_imac -march=rv32imac -mabi=ilp32)
 set(_multiply_patterns "^__mul[sd]i3$")
 
