@@ -1,20 +1,41 @@
 find_package(Catch2 2 REQUIRED)
-include(Catch)
 
 # One Catch2 main, compiled once for every test executable.
 add_library(srl_catch_main STATIC catch_main.cpp)
 target_link_libraries(srl_catch_main PUBLIC Catch2::Catch2)
 
-# srl_add_catch_test(NAME src... [LIBS lib...]): a Catch2 executable whose test cases CTest discovers.
+# srl_add_catch_test(NAME src... [PREFIX p] [LIBS lib...] [LABELS label...]): a Catch2 executable
+# with one CTest per test case, named <p><test case> (default p: NAME without "test_", and ':').
+# The list is written after every link by catch_add_tests.cmake, which copes with any character
+# in a test case name.
 function(srl_add_catch_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE srl_catch_main srl::srl srl_warnings ${ARG_LIBS})
-  set(_props "")
-  if(ARG_LABELS)
-    set(_props PROPERTIES LABELS "${ARG_LABELS}")
+  if(NOT DEFINED ARG_PREFIX)
+    string(REGEX REPLACE "^test_" "" ARG_PREFIX "${name}:")
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" ${_props})
+  list(JOIN ARG_LABELS "|" _labels)
+  set(_ctest_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_tests.cmake")
+  add_custom_command(TARGET ${name} POST_BUILD
+    BYPRODUCTS "${_ctest_file}"
+    COMMAND "${CMAKE_COMMAND}"
+            "-DEXECUTABLE=$<TARGET_FILE:${name}>"
+            "-DCTEST_FILE=${_ctest_file}"
+            "-DPREFIX=${ARG_PREFIX}"
+            "-DWORKING_DIR=${CMAKE_CURRENT_BINARY_DIR}"
+            "-DLABELS=${_labels}"
+            -P "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/catch_add_tests.cmake"
+    VERBATIM)
+  # Until the executable is built, a placeholder test says so (and fails).
+  set(_include "${CMAKE_CURRENT_BINARY_DIR}/${name}_include.cmake")
+  file(WRITE "${_include}"
+    "if(EXISTS \"${_ctest_file}\")\n"
+    "  include(\"${_ctest_file}\")\n"
+    "else()\n"
+    "  add_test(${ARG_PREFIX}NOT_BUILT ${name}_NOT_BUILT)\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_include}")
 endfunction()
 
 srl_add_catch_test(test_random test_random.cpp)
@@ -38,7 +59,7 @@ srl_add_catch_test(test_fixed_agent test_fixed_agent.cpp LABELS fixed)
 # against the int64 computations; and the type's and the math's whole suites built as for a
 # Cortex-M0 (SRL_NO_LONG_MULTIPLY=1), so the host runs them on the words too.
 srl_add_catch_test(test_fixed_words test_fixed_words.cpp LABELS fixed)
-srl_add_catch_test(test_fixed_m0path test_fixed.cpp test_fixed_math.cpp test_fixed_words.cpp test_fixed_layers.cpp LABELS fixed)
+srl_add_catch_test(test_fixed_m0path PREFIX m0path: test_fixed.cpp test_fixed_math.cpp test_fixed_words.cpp test_fixed_layers.cpp LABELS fixed)
 target_compile_definitions(test_fixed_m0path PRIVATE SRL_NO_LONG_MULTIPLY=1)
 srl_add_catch_test(test_fixed_rounding test_fixed_rounding.cpp LABELS fixed)
 srl_add_catch_test(test_fixed_layers test_fixed_layers.cpp LABELS fixed)
