@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_size.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -130,8 +132,9 @@ TEST_CASE("the library's joint ranges and scalings are the spec's", "[dataset]")
 }
 
 TEST_CASE("every scaled value lies in [0, 1]", "[dataset]") {
+    const std::size_t runs = srl_test::sized<std::size_t>(3, 1);
     for (const Set& set : all_sets) {
-        for (std::size_t run = 0; run < 3; ++run) {
+        for (std::size_t run = 0; run < runs; ++run) {
             const Dataset d = generate(set.arm, set.shape, 20000, 7, run);
             CAPTURE(static_cast<int>(set.arm), static_cast<int>(set.shape), run);
             REQUIRE(d.rows() == 20000);
@@ -171,7 +174,7 @@ TEST_CASE("first-half and second-half joints fall in their own ranges", "[datase
 
 TEST_CASE("round trip: unscaled targets through the kinematics reproduce the inputs", "[dataset]") {
     for (const Set& set : all_sets) {
-        const Dataset d = generate(set.arm, set.shape, 4000, 2024, 1);
+        const Dataset d = generate(set.arm, set.shape, srl_test::sized<std::size_t>(4000, 1000), 2024, 1);
         for (std::size_t r = 0; r < d.rows(); ++r) {
             Joints q{};  // wrist joints absent from the targets stay 0
             for (std::size_t j = 0; j < d.targets(); ++j) q[j] = unscale(set.arm, j, d.target(r, j));

@@ -2,9 +2,10 @@
 // property of each operation, checked with exact integer arithmetic (int64) or exact
 // double arithmetic (every value involved has fewer than 53 significant bits).
 #include <srl/fixed.hpp>
-#include <srl/fixed.hpp>
 
 #include <catch2/catch.hpp>
+
+#include "test_size.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -101,7 +102,9 @@ TEST_CASE("fixed: conversion from integers saturates", "[fixed]") {
 }
 
 TEST_CASE("fixed: + and - are exact, saturate or wrap (dense q4_12 sweep)", "[fixed]") {
-    for (std::int64_t a = lo<q4_12>(); a <= hi<q4_12>(); a += 7) {
+    // reduced: 65535 = 255 * 257, so a still runs from lo to hi
+    const std::int64_t a_step = srl_test::sized(7, 257);
+    for (std::int64_t a = lo<q4_12>(); a <= hi<q4_12>(); a += a_step) {
         for (std::int64_t b = lo<q4_12>(); b <= hi<q4_12>(); b += 251) {
             REQUIRE((raw<q4_12>(a) + raw<q4_12>(b)).raw() == clamp<q4_12>(a + b));
             REQUIRE((raw<q4_12>(a) - raw<q4_12>(b)).raw() == clamp<q4_12>(a - b));
@@ -124,7 +127,8 @@ TEST_CASE("fixed: + and - are exact, saturate or wrap (dense q4_12 sweep)", "[fi
 // Floor means: 0 <= p - R 2^F < 2^F. Checked on the unsaturated result R.
 TEST_CASE("fixed: * rounds the exact product to nearest (ties up) or floor (dense q4_12 sweep)", "[fixed]") {
     const std::int64_t one = 4096;
-    for (std::int64_t a = lo<q4_12>(); a <= hi<q4_12>(); a += 3) {
+    const std::int64_t a_step = srl_test::sized(3, 51);  // both divide 65535: a reaches hi
+    for (std::int64_t a = lo<q4_12>(); a <= hi<q4_12>(); a += a_step) {
         for (std::int64_t b = lo<q4_12>(); b <= hi<q4_12>(); b += 97) {
             const std::int64_t p = a * b;  // the exact product in units of 2^-24
             const std::int64_t r = (raw<q4_12>(a) * raw<q4_12>(b)).raw();
@@ -159,7 +163,8 @@ TEST_CASE("fixed: q16_16 * matches the exactly rounded product on a dense sweep"
 
 TEST_CASE("fixed: / rounds the exact quotient to nearest (ties up) (dense q4_12 sweep)", "[fixed]") {
     const std::int64_t one = 4096;
-    for (std::int64_t a = lo<q4_12>(); a <= hi<q4_12>(); a += 5) {
+    const std::int64_t a_step = srl_test::sized(5, 85);  // both divide 65535: a reaches hi
+    for (std::int64_t a = lo<q4_12>(); a <= hi<q4_12>(); a += a_step) {
         for (std::int64_t b = lo<q4_12>(); b <= hi<q4_12>(); b += 113) {
             if (b == 0) continue;
             const std::int64_t num = a * one;  // quotient = num / b in units of 2^-12

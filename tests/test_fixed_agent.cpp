@@ -18,6 +18,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_size.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -140,8 +142,11 @@ void step_parity(std::uint64_t seed, int k, ParityStats& stats) {
     ++stats.checked;
 }
 
+// Seeds per learner and shape (reduced: 1; every learner, shape and k still runs).
+int parity_seeds() { return srl_test::sized(4, 1); }
+
 template <class F, std::size_t In, std::size_t H, std::size_t J> void step_parity_all(ParityStats& stats) {
-    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(parity_seeds()); ++seed) {
         for (int k : {0, 300, 3000}) {
             step_parity<F, In, H, J, Rule::srl, Noise::synapse>(seed, k, stats);
             step_parity<F, In, H, J, Rule::srl, Noise::unit>(seed, k, stats);
@@ -177,15 +182,15 @@ void check(const ParityStats& s) {
 TEST_CASE("fixed agent: q16_16 trial from the same state and noise matches double", "[fixed][agent]") {
     const ParityStats s = step_parity_shapes<q16_16>();
     check(s);
-    CHECK(s.checked == 3 * 4 * 3 * 6);
+    CHECK(s.checked == 3 * parity_seeds() * 3 * 6);
     CHECK(s.skipped == 0);
 }
 
 TEST_CASE("fixed agent: q4_12 trial from the same state and noise matches double (in range)", "[fixed][agent]") {
     const ParityStats s = step_parity_shapes<q4_12>();
     check(s);
-    CHECK(s.checked + s.skipped == 3 * 4 * 3 * 6);
-    CHECK(s.checked >= (3 * 4 * 3 * 6) / 2);  // the 6x7 shapes stay in range; 3x20x3 often exceeds 8
+    CHECK(s.checked + s.skipped == 3 * parity_seeds() * 3 * 6);
+    CHECK(s.checked >= (3 * parity_seeds() * 3 * 6) / 2);  // the 6x7 shapes stay in range; 3x20x3 often exceeds 8
 }
 
 namespace {
@@ -256,15 +261,23 @@ double mean_reward(std::uint64_t seed, int trials, int from) {
 }
 
 template <std::size_t In, std::size_t H, std::size_t J, Rule R, Noise N> void tracks(double baseline) {
-    const int seeds = 4;
+    // Reduced: one seed over 600 trials runs every learner, shape and scalar; the bounds below
+    // are statistical (4 seeds, 6000 trials) and are checked at full size only.
+    const int seeds = srl_test::sized(4, 1);
+    const int trials = srl_test::sized(6000, 600);
+    const int from = trials / 3 * 2;
     double md = 0.0, m32 = 0.0, m16 = 0.0;
-    for (std::uint64_t s = 1; s <= seeds; ++s) {
-        md += mean_reward<double, In, H, J, R, N>(s, 6000, 4000) / seeds;
-        m32 += mean_reward<q16_16, In, H, J, R, N>(s, 6000, 4000) / seeds;
-        m16 += mean_reward<q4_12, In, H, J, R, N>(s, 6000, 4000) / seeds;
+    for (std::uint64_t s = 1; s <= static_cast<std::uint64_t>(seeds); ++s) {
+        md += mean_reward<double, In, H, J, R, N>(s, trials, from) / seeds;
+        m32 += mean_reward<q16_16, In, H, J, R, N>(s, trials, from) / seeds;
+        m16 += mean_reward<q4_12, In, H, J, R, N>(s, trials, from) / seeds;
     }
     INFO(In << "x" << H << "x" << J << " rule " << int(R) << " noise " << int(N) << ": double " << md << ", q16_16 "
             << m32 << ", q4_12 " << m16 << ", constant-0.5 baseline " << baseline);
+    if (srl_test::reduced_size()) {
+        CHECK((md >= 0.0 && md <= 1.0 && m32 >= 0.0 && m32 <= 1.0 && m16 >= 0.0 && m16 <= 1.0));
+        return;
+    }
     // A single noise for all outputs (network level) cannot tell the outputs apart: only
     // the synapse and unit learners must beat the baseline clearly.
     if (N != Noise::network) CHECK(md > baseline + 0.05);

@@ -6,10 +6,11 @@
 // file calls the word functions directly, and CMake also builds test_fixed and
 // test_fixed_math with SRL_NO_LONG_MULTIPLY=1 to run the whole suite on the words.)
 #include <srl/fixed.hpp>
-#include <srl/fixed.hpp>
 #include <srl/fixed/ziggurat.hpp>
 
 #include <catch2/catch.hpp>
+
+#include "test_size.hpp"
 
 #include <cstdint>
 #include <limits>
@@ -144,13 +145,14 @@ TEST_CASE("fixed words: saturate_to clamps every value of a wide sweep as the co
 
 // The fast path of standard_normal_fixed rounds m x[i] once; standard_normal_q28 rounds it to
 // Q.28 and the caller to the format. Both for every layer, on every 61st magnitude of the
-// fast range and its last 64; also fast_deviate_digits (the Cortex-M0's 32-bit form) for
+// fast range (reduced: every 997th) and its last 64; also fast_deviate_digits (the Cortex-M0's 32-bit form) for
 // F <= 20. (An exhaustive sweep of all 2^31 (layer, m) pairs, q4_12 and q16_16, was run once
 // in Release: no difference.)
 template <int F> void check_one_rounding() {
     constexpr std::uint64_t half = (std::uint64_t{1} << 24) + (std::uint64_t{1} << (52 - F));
     std::uint64_t checked = 0;
     std::uint64_t bad = 0;
+    const std::uint32_t step = srl_test::sized(61U, 997U);
     for (std::uint32_t i = 0; i < srl::ziggurat::layers; ++i) {
         const std::uint32_t k = srl::ziggurat::thresholds.k[i];
         const std::uint32_t x = srl::ziggurat::int_tables.x[i];
@@ -164,7 +166,7 @@ template <int F> void check_one_rounding() {
                 if (srl::ziggurat::detail::fast_deviate_digits<F>(m, x) != twice) ++bad;  // the Cortex-M0 digits
             }
         };
-        for (std::uint32_t m = 0; m < k; m += 61U) one(m);
+        for (std::uint32_t m = 0; m < k; m += step) one(m);
         for (std::uint32_t m = k > 64U ? k - 64U : 0U; m < k; ++m) one(m);
     }
     INFO("F = " << F << ", " << checked << " magnitudes");
@@ -186,7 +188,8 @@ TEST_CASE("fixed words: standard_normal_fixed is the rounded standard_normal_q28
         srl::Xoshiro128ss a(std::uint64_t{7});
         srl::Xoshiro128ss b(std::uint64_t{7});
         int bad = 0;
-        for (int n = 0; n < 300000; ++n) {
+        const int draws = srl_test::sized(300000, 30000);
+        for (int n = 0; n < draws; ++n) {
             const T z = srl::ziggurat::standard_normal_fixed<T>(a);
             const srl::ziggurat::NormalQ28 q = srl::ziggurat::standard_normal_q28(b);
             std::uint64_t mag = fx::ushr_round(static_cast<std::uint64_t>(q.magnitude), 28 - F);

@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_size.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -109,10 +111,11 @@ TEST_CASE("exp is within 1 ulp where the fast and the slow path meet, and near t
 
 TEST_CASE("exp(float) is within 1 ulp of libm for every float in [-16, 16)", "[math]") {
     // the range the logistic sees in practice; every 61st bit pattern (about 1.8e7 floats:
-    // every binade, every table index, both signs)
+    // every binade, every table index, both signs; reduced: every 997th, about 1.1e6)
     long long worst = 0;
     long long n = 0, differ = 0;
-    for (std::uint32_t u = 0; u < 0xFFFFFFFFU - 61U; u += 61U) {
+    const std::uint32_t step = srl_test::sized(61U, 997U);
+    for (std::uint32_t u = 0; u < 0xFFFFFFFFU - step; u += step) {
         float x;
         std::memcpy(&x, &u, sizeof x);
         if (!(x > -16.0f && x < 16.0f)) continue;

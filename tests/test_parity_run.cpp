@@ -32,6 +32,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_size.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -43,7 +45,8 @@
 
 namespace {
 
-constexpr std::size_t trials = 20000;
+// SRL_TEST_SIZE=reduced (tests/test_size.hpp): 2,000 trials, the windows scaled alike.
+const std::size_t trials = srl_test::sized<std::size_t>(20000, 2000);
 constexpr std::uint64_t data_seed = 2024;
 constexpr double tolerance = 1e-9;
 
@@ -163,7 +166,7 @@ void check_run(const srl::host::Dataset& data, std::uint64_t seed) {
         }
     }
     // Table 1's windows: entire run, last 1,000 before the change, last 1,000 of the run.
-    const std::size_t windows[3][2] = {{0, trials}, {9000, 10000}, {19000, 20000}};
+    const std::size_t windows[3][2] = {{0, trials}, {trials / 20 * 9, trials / 2}, {trials / 20 * 19, trials}};
     double core_mean[3], ref_mean[3], mean_difference[3];
     for (int w = 0; w < 3; ++w) {
         core_mean[w] = window_mean(r_core, windows[w][0], windows[w][1]);

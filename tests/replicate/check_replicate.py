@@ -9,6 +9,8 @@ Runs a reduced replication and checks, against the files themselves:
   - shards 0/2 and 1/2 merged give byte-identical CSVs to the unsharded run;
   - resuming after deleting and corrupting part files reproduces the same CSVs;
   - bad options fail with a message naming the option.
+With SRL_TEST_SIZE=reduced (the host-asan test preset) the grid is 2 runs x 400 trials,
+which runs the same code paths; unset or full: 3 runs x 2,000 trials.
 Usage: check_replicate.py SRL_EXECUTABLE WORK_DIR [--with-report]
 """
 import csv
@@ -21,7 +23,10 @@ import sys
 
 LEARNERS = ["ssrl", "surl", "snrl", "reinforce-s", "reinforce-u", "reinforce-n"]
 DATASETS = [(a, s) for a in ("puma", "stanford") for s in ("3x3", "6x3", "6x6")]
-RUNS, TRIALS = 3, 2000
+SIZE = os.environ.get("SRL_TEST_SIZE") or "full"
+if SIZE not in ("full", "reduced"):
+    sys.exit(f"SRL_TEST_SIZE={SIZE}: expected full or reduced")
+RUNS, TRIALS = (3, 2000) if SIZE == "full" else (2, 400)
 passed = failed = 0
 
 
