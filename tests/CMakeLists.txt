@@ -1,22 +1,48 @@
 find_package(Catch2 2 REQUIRED)
-include(Catch)
 
 # One Catch2 main, compiled once for every test executable.
 add_library(srl_catch_main STATIC catch_main.cpp)
 target_link_libraries(srl_catch_main PUBLIC Catch2::Catch2)
 
-# srl_add_catch_test(NAME src... [LIBS lib...]): a Catch2 executable whose test cases CTest discovers.
+# srl_add_catch_test(NAME src... [PREFIX p] [LIBS lib...] [LABELS label...]): a Catch2 executable
+# with one CTest per test case, named <p><test case> (default p: NAME without "test_", and ':').
+# The list is written after every link by catch_add_tests.cmake, which copes with any character
+# in a test case name.
 function(srl_add_catch_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE srl_catch_main srl::srl srl_warnings ${ARG_LIBS})
-  set(_props "")
-  if(ARG_LABELS)
-    set(_props PROPERTIES LABELS "${ARG_LABELS}")
+  if(NOT DEFINED ARG_PREFIX)
+    string(REGEX REPLACE "^test_" "" ARG_PREFIX "${name}:")
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" ${_props})
+  list(JOIN ARG_LABELS "|" _labels)
+  set(_ctest_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_tests.cmake")
+  add_custom_command(TARGET ${name} POST_BUILD
+    BYPRODUCTS "${_ctest_file}"
+    COMMAND "${CMAKE_COMMAND}"
+            "-DEXECUTABLE=$<TARGET_FILE:${name}>"
+            "-DCTEST_FILE=${_ctest_file}"
+            "-DPREFIX=${ARG_PREFIX}"
+            "-DWORKING_DIR=${CMAKE_CURRENT_BINARY_DIR}"
+            "-DLABELS=${_labels}"
+            -P "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/catch_add_tests.cmake"
+    VERBATIM)
+  # Until the executable is built, a placeholder test says so (and fails).
+  set(_include "${CMAKE_CURRENT_BINARY_DIR}/${name}_include.cmake")
+  file(WRITE "${_include}"
+    "if(EXISTS \"${_ctest_file}\")\n"
+    "  include(\"${_ctest_file}\")\n"
+    "else()\n"
+    "  add_test(${ARG_PREFIX}NOT_BUILT ${name}_NOT_BUILT)\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_include}")
 endfunction()
 
+# Sizes: the tests that include test_size.hpp, and tests/replicate/*.py, read SRL_TEST_SIZE
+# (full, the default; reduced: the host-asan test preset), which shortens their long sweeps
+# and runs without leaving out a code path. Label build-independent: a test whose result
+# does not depend on how this tree is compiled (a cross compiler, Python, an install of the
+# headers); host-release runs it, host-asan leaves it out.
 srl_add_catch_test(test_random test_random.cpp)
 srl_add_catch_test(test_math test_math.cpp)
 srl_add_catch_test(test_agent test_agent.cpp)
@@ -38,7 +64,7 @@ srl_add_catch_test(test_fixed_agent test_fixed_agent.cpp LABELS fixed)
 # against the int64 computations; and the type's and the math's whole suites built as for a
 # Cortex-M0 (SRL_NO_LONG_MULTIPLY=1), so the host runs them on the words too.
 srl_add_catch_test(test_fixed_words test_fixed_words.cpp LABELS fixed)
-srl_add_catch_test(test_fixed_m0path test_fixed.cpp test_fixed_math.cpp test_fixed_words.cpp test_fixed_layers.cpp LABELS fixed)
+srl_add_catch_test(test_fixed_m0path PREFIX m0path: test_fixed.cpp test_fixed_math.cpp test_fixed_words.cpp test_fixed_layers.cpp LABELS fixed)
 target_compile_definitions(test_fixed_m0path PRIVATE SRL_NO_LONG_MULTIPLY=1)
 srl_add_catch_test(test_fixed_rounding test_fixed_rounding.cpp LABELS fixed)
 srl_add_catch_test(test_fixed_layers test_fixed_layers.cpp LABELS fixed)
@@ -48,13 +74,13 @@ add_test(NAME cross:arm_fixed_no_float_and_m4_core
   COMMAND ${CMAKE_COMMAND} -DSRL_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cross/check_arm.cmake)
 set_tests_properties(cross:arm_fixed_no_float_and_m4_core PROPERTIES
-  LABELS cross TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SRL_SKIP:")
+  LABELS "cross;build-independent" TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SRL_SKIP:")
 # riscv64-unknown-elf: the same on RV32IMAC, and no multiply helper there (the M extension).
 add_test(NAME cross:riscv_fixed_no_float_no_multiply_helper
-  COMMAND ${CMAKE_COMMAND} -DSRL_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross
+  COMMAND ${CMAKE_COMMAND} -DSRL_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross-riscv
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cross/check_riscv.cmake)
 set_tests_properties(cross:riscv_fixed_no_float_no_multiply_helper PROPERTIES
-  LABELS cross TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SRL_SKIP:")
+  LABELS "cross;build-independent" TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SRL_SKIP:")
 if(TARGET srl_cli)
   # `srl accuracy` prints the q4_12 table, its logistic row swept over all 65536 inputs.
   add_test(NAME cli:accuracy_q4_12 COMMAND srl_cli accuracy --format q4_12 --samples 2000 --draws 2000)
@@ -66,7 +92,7 @@ endif()
 add_test(NAME install:consumer_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
           -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_install.cmake)
-set_tests_properties(install:consumer_find_package PROPERTIES LABELS install TIMEOUT 300)
+set_tests_properties(install:consumer_find_package PROPERTIES LABELS "install;build-independent" TIMEOUT 300)
 # Core vs the Eigen reference (host/reference): trial by trial, and over full runs.
 srl_add_catch_test(test_parity_step test_parity_step.cpp LIBS srl_reference LABELS parity)
 srl_add_catch_test(test_parity_run test_parity_run.cpp LIBS srl_reference srl_host_data LABELS parity)
@@ -83,7 +109,7 @@ endif()
 # host/experiment/report.py: Quade test and post-hoc against published values, t-tests against
 # scipy, and the report end to end on a synthetic folder (Debian's python3 with numpy/scipy/matplotlib).
 add_test(NAME report:quade_and_ttest COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.py)
-set_tests_properties(report:quade_and_ttest PROPERTIES LABELS report TIMEOUT 300)
+set_tests_properties(report:quade_and_ttest PROPERTIES LABELS "report;build-independent" TIMEOUT 300)
 
 # Reduced learning parity of the fixed-point learners with double (the full 50-run check is
 # a benchmark: host/scripts/compare_runs.py on two `srl replicate` folders).
