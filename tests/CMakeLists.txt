@@ -56,7 +56,7 @@ srl_add_catch_test(test_kinematics test_kinematics.cpp LIBS srl_host_data)
 srl_add_catch_test(test_dataset test_dataset.cpp LIBS srl_host_data)
 srl_add_catch_test(test_loader test_loader.cpp LIBS srl_host_data)
 
-# Fixed point (issue #5): the type, its integer math and sampler, the learners against double.
+# Fixed point: the type, its integer math and sampler, the learners against double.
 srl_add_catch_test(test_fixed test_fixed.cpp LABELS fixed)
 srl_add_catch_test(test_fixed_math test_fixed_math.cpp LABELS fixed)
 srl_add_catch_test(test_fixed_agent test_fixed_agent.cpp LABELS fixed)
@@ -69,7 +69,7 @@ target_compile_definitions(test_fixed_m0path PRIVATE SRL_NO_LONG_MULTIPLY=1)
 srl_add_catch_test(test_fixed_rounding test_fixed_rounding.cpp LABELS fixed)
 srl_add_catch_test(test_fixed_layers test_fixed_layers.cpp LABELS fixed)
 # arm-none-eabi: Agent<q16_16>/<q4_12> on a Cortex-M0 use no floating point (nm), with a
-# negative control; the float core compiles for a Cortex-M4 (issue #2).
+# negative control; the float core compiles for a Cortex-M4.
 add_test(NAME cross:arm_fixed_no_float_and_m4_core
   COMMAND ${CMAKE_COMMAND} -DSRL_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cross/check_arm.cmake)

@@ -1,8 +1,7 @@
 #!/usr/bin/env python3
-"""Reduced learning parity of the fixed-point learners with double (issue #5, point 4):
+"""Reduced learning parity of the fixed-point learners with double:
 5 runs x 4,000 trials of the whole grid per scalar, compared window by window with
-host/scripts/compare_runs.py. Bounds: q16_16 0.3 points, q4_12 2.5 points (measured with
-stochastic rounding: 0.01 and 1.20; before it: 0.44 and 5.02). The full 50 x 20,000
+host/scripts/compare_runs.py. Bounds: q16_16 0.3 points, q4_12 2.5 points. The full 50 x 20,000
 benchmark and its figures are in docs/FIXED_POINT.md, "Learning parity".
 With SRL_TEST_SIZE=reduced (the host-asan test preset) each scalar runs 2 runs x 500 trials,
 the same code paths, and the comparison runs without its bound, which holds statistically

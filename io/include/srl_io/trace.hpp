@@ -17,10 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include <srl/srl.hpp>
-#if __has_include(<srl/fixed.hpp>)
-#include <srl/fixed.hpp>  // the fixed-point scalar types (srl::q16_16, srl::q4_12)
-#endif
+#include <srl/srl.hpp>  // the learners and every scalar type, fixed point included
 
 #include "srl_io/csv.hpp"
 #include "srl_io/text.hpp"
