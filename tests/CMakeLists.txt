@@ -42,7 +42,8 @@ endfunction()
 # (full, the default; reduced: the host-asan test preset), which shortens their long sweeps
 # and runs without leaving out a code path. Label build-independent: a test whose result
 # does not depend on how this tree is compiled (a cross compiler, Python, an install of the
-# headers); host-release runs it, host-asan leaves it out.
+# headers); host-release runs it, host-asan leaves it out. COST: the tests that take seconds
+# start first, so that a first run (no timings recorded yet) does not end on them alone.
 srl_add_catch_test(test_random test_random.cpp)
 srl_add_catch_test(test_math test_math.cpp)
 srl_add_catch_test(test_agent test_agent.cpp)
@@ -74,11 +75,11 @@ add_test(NAME cross:arm_fixed_no_float_and_m4_core
   COMMAND ${CMAKE_COMMAND} -DSRL_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cross/check_arm.cmake)
 set_tests_properties(cross:arm_fixed_no_float_and_m4_core PROPERTIES
-  LABELS "cross;build-independent" TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SRL_SKIP:")
+  LABELS "cross;build-independent" TIMEOUT 600 COST 40 SKIP_REGULAR_EXPRESSION "SRL_SKIP:")
 if(TARGET srl_cli)
   # `srl accuracy` prints the q4_12 table, its logistic row swept over all 65536 inputs.
   add_test(NAME cli:accuracy_q4_12 COMMAND srl_cli accuracy --format q4_12 --samples 2000 --draws 2000)
-  set_tests_properties(cli:accuracy_q4_12 PROPERTIES LABELS fixed TIMEOUT 300
+  set_tests_properties(cli:accuracy_q4_12 PROPERTIES LABELS fixed TIMEOUT 300 COST 10
     PASS_REGULAR_EXPRESSION "logistic\\(z\\) +\\[lowest, max\\] +65536 ")
 endif()
 
@@ -86,7 +87,7 @@ endif()
 add_test(NAME install:consumer_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
           -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_install.cmake)
-set_tests_properties(install:consumer_find_package PROPERTIES LABELS "install;build-independent" TIMEOUT 300)
+set_tests_properties(install:consumer_find_package PROPERTIES LABELS "install;build-independent" TIMEOUT 300 COST 5)
 # Core vs the Eigen reference (host/reference): trial by trial, and over full runs.
 srl_add_catch_test(test_parity_step test_parity_step.cpp LIBS srl_reference LABELS parity)
 srl_add_catch_test(test_parity_run test_parity_run.cpp LIBS srl_reference srl_host_data LABELS parity)
@@ -97,13 +98,13 @@ if(TARGET srl_cli)
   add_test(NAME replicate:smoke
     COMMAND ${SRL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/replicate/check_replicate.py
             $<TARGET_FILE:srl_cli> ${CMAKE_CURRENT_BINARY_DIR}/replicate-smoke --with-report)
-  set_tests_properties(replicate:smoke PROPERTIES LABELS replicate TIMEOUT 900)
+  set_tests_properties(replicate:smoke PROPERTIES LABELS replicate TIMEOUT 900 COST 20)
 endif()
 
 # host/experiment/report.py: Quade test and post-hoc against published values, t-tests against
 # scipy, and the report end to end on a synthetic folder (Debian's python3 with numpy/scipy/matplotlib).
 add_test(NAME report:quade_and_ttest COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.py)
-set_tests_properties(report:quade_and_ttest PROPERTIES LABELS "report;build-independent" TIMEOUT 300)
+set_tests_properties(report:quade_and_ttest PROPERTIES LABELS "report;build-independent" TIMEOUT 300 COST 30)
 
 # Reduced learning parity of the fixed-point learners with double (the full 50-run check is
 # a benchmark: host/scripts/compare_runs.py on two `srl replicate` folders).
@@ -111,5 +112,5 @@ if(TARGET srl_cli)
   add_test(NAME replicate:fixed_point_parity
     COMMAND ${SRL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/replicate/check_fixed_parity.py $<TARGET_FILE:srl_cli>
             ${PROJECT_SOURCE_DIR}/host/scripts/compare_runs.py ${CMAKE_CURRENT_BINARY_DIR}/fixed-parity)
-  set_tests_properties(replicate:fixed_point_parity PROPERTIES LABELS "replicate;fixed" TIMEOUT 900)
+  set_tests_properties(replicate:fixed_point_parity PROPERTIES LABELS "replicate;fixed" TIMEOUT 900 COST 10)
 endif()
