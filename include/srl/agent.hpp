@@ -200,7 +200,7 @@ public:
         }
         draw_noise();  // the next trial's noise, from the new sigma
         // footnote 5: r_hat = d r + (1 - d) r_hat
-        r_hat_ = tr::dot(params_.discount, reward, one() - params_.discount, r_hat_, dither_);
+        r_hat_ = tr::dot(params_.discount, reward, one_minus(params_.discount), r_hat_, dither_);
         pending_ = false;
         ++trials_;
         return status_ = Status::ok;
@@ -383,6 +383,17 @@ private:
             return fx::div_count_narrow<T>(sum, n);
         } else {
             return tr::div_count(sum, n);
+        }
+    }
+    /// 1 - u. Fixed point forms it in the wide type, then narrows: for the Agent's u in [0, 1]
+    /// (the discount) that is one subtraction, where T's own operator- would test for overflow.
+    SRL_ALWAYS_INLINE static T one_minus(T u) noexcept {
+        if constexpr (fx::is_fixed<T>::value) {
+            using Wd = typename T::wide;
+            const auto r = static_cast<Wd>(static_cast<Wd>(one().raw()) - static_cast<Wd>(u.raw()));
+            return T::from_raw(detail::fx::narrow<typename T::overflow_policy, typename T::rep>(r));
+        } else {
+            return one() - u;
         }
     }
     static W to_weight(T x) noexcept {
