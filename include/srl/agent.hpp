@@ -54,9 +54,9 @@ class Agent {
     /// 16-bit fixed point: the forward sums in a 32-bit accumulator with guard bits, the output
     /// weights with one more integer bit, eq. 4's bracket in 32 bits (fixed/mixed.hpp).
     static constexpr bool narrow = fmt::narrow;
-    static_assert(!narrow || (In + 1 <= 1024 && Hidden <= 1024),
-                  "srl::Agent: I = In + 1 and Hidden must not exceed 1024 for 16-bit fixed point "
-                  "(the forward sums' 32-bit accumulator)");
+    static_assert(In + 1 <= fmt::max_sum_terms && Hidden <= fmt::max_sum_terms,
+                  "srl::Agent: I = In + 1 and Hidden must not exceed fx::layout<T>::max_sum_terms "
+                  "(1024 for 16-bit fixed point: the forward sums' 32-bit accumulator)");
 
 public:
     using scalar_type = T;
@@ -385,8 +385,8 @@ private:
             return tr::div_count(sum, n);
         }
     }
-    /// 1 - u. Fixed point forms it in the wide type, then narrows: for the Agent's u in [0, 1]
-    /// (the discount) that is one subtraction, where T's own operator- would test for overflow.
+    /// 1 - u for the discount u in [0, 1]. Fixed point subtracts in the wide type and narrows once:
+    /// on a Cortex-M0 that costs fewer instructions than T's 32-bit overflow-tested operator-.
     SRL_ALWAYS_INLINE static T one_minus(T u) noexcept {
         if constexpr (fx::is_fixed<T>::value) {
             using Wd = typename T::wide;

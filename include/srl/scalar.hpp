@@ -46,18 +46,18 @@ template <class T> struct scalar_traits {
 /// overload it where the bound saves work (16-bit fixed point: no saturation test).
 template <class T> SRL_ALWAYS_INLINE constexpr T mul_unit(T u, T b) noexcept { return u * b; }
 
-/// |x|: one instruction (vabs, andpd) where the compiler has the builtin; math::abs elsewhere.
-/// They differ only on -0, which both map to a zero.
-SRL_ALWAYS_INLINE constexpr float abs(float x) noexcept {
+/// |x| for float and double: one instruction (vabs, andpd) where the compiler has the builtin;
+/// math::abs elsewhere. They differ only on -0, which both map to a zero.
+template <class F, std::enable_if_t<std::is_floating_point_v<F>, int> = 0>
+SRL_ALWAYS_INLINE constexpr F abs(F x) noexcept {
 #if defined(__GNUC__) || defined(__clang__)
-    return __builtin_fabsf(x);
-#else
-    return math::abs(x);
-#endif
-}
-SRL_ALWAYS_INLINE constexpr double abs(double x) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-    return __builtin_fabs(x);
+    if constexpr (std::is_same_v<F, float>) {
+        return __builtin_fabsf(x);
+    } else if constexpr (std::is_same_v<F, double>) {
+        return __builtin_fabs(x);
+    } else {
+        return math::abs(x);
+    }
 #else
     return math::abs(x);
 #endif

@@ -25,6 +25,7 @@ template <class Rep, int F, class O, class R> struct is_fixed<fixed<Rep, F, O, R
 /// format: sums and weights in T itself.
 template <class T, bool = is_fixed<T>::value> struct layout {
     static constexpr bool narrow = false;
+    static constexpr std::size_t max_sum_terms = ~std::size_t{0};
     using accumulator = T;
     using weight = T;
     using wide = T;
