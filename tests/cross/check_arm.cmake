@@ -52,12 +52,7 @@ message(STATUS "check_arm: Agent<q16_16> and Agent<q4_12> (every learner, the pa
 set(_ctl "${WORK_DIR}/uses_float.o")
 srl_cross_compile(check_arm "${SRL_ARM_CXX}" "${_src}/uses_float.cpp" "${_ctl}" ${_common} ${_m0})
 srl_cross_symbols(check_arm "${SRL_ARM_NM}" "${_ctl}" _caught ${SRL_FLOAT_SYMBOL_PATTERNS})
-foreach(_must __aeabi_fmul __aeabi_dmul __aeabi_i2d expf)
-  if(NOT _must IN_LIST _caught)
-    message(FATAL_ERROR "check_arm: FAILED: the detector missed ${_must} in uses_float.cpp "
-                        "(caught: '${_caught}'): the check above cannot be trusted")
-  endif()
-endforeach()
+srl_cross_require_caught(check_arm uses_float.cpp "${_caught}" __aeabi_fmul __aeabi_dmul __aeabi_i2d expf)
 string(REPLACE ";" ", " _caught_text "${_caught}")
 message(STATUS "check_arm: negative control caught: ${_caught_text}")
 

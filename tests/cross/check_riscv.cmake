@@ -58,29 +58,19 @@ if(_bad)
   message(FATAL_ERROR "check_riscv: FAILED: the fixed-point learners call a multiply helper on rv32imac "
                       "(the M extension has the instructions): ${_bad}")
 endif()
-message(STATUS "check_riscv: Agent<q16_16> and Agent<q4_12> (six learners, three shapes) on rv32imac: "
+message(STATUS "check_riscv: Agent<q16_16> and Agent<q4_12> (every learner, the paper's shapes) on rv32imac: "
                "no soft-float helper, no libm symbol, no __mulsi3/__muldi3")
 
 # ---- 2. the detectors catch deliberately offending translation units
 set(_ctl "${WORK_DIR}/uses_float_rv32imac.o")
 srl_cross_compile(check_riscv "${SRL_RISCV_CXX}" "${_src}/uses_float.cpp" "${_ctl}" ${_common} ${_imac})
 srl_cross_symbols(check_riscv "${SRL_RISCV_NM}" "${_ctl}" _caught ${SRL_FLOAT_SYMBOL_PATTERNS})
-foreach(_must __mulsf3 __muldf3 __floatsidf expf)
-  if(NOT _must IN_LIST _caught)
-    message(FATAL_ERROR "check_riscv: FAILED: the detector missed ${_must} in uses_float.cpp "
-                        "(caught: '${_caught}'): the check above cannot be trusted")
-  endif()
-endforeach()
+srl_cross_require_caught(check_riscv uses_float.cpp "${_caught}" __mulsf3 __muldf3 __floatsidf expf)
 set(_ctl "${WORK_DIR}/uses_long_multiply_rv32iac.o")
 srl_cross_compile(check_riscv "${SRL_RISCV_CXX}" "${_src}/uses_long_multiply.cpp" "${_ctl}" ${_common}
                   -march=rv32iac -mabi=ilp32)
 srl_cross_symbols(check_riscv "${SRL_RISCV_NM}" "${_ctl}" _caught_mul ${_multiply_patterns})
-foreach(_must __mulsi3 __muldi3)
-  if(NOT _must IN_LIST _caught_mul)
-    message(FATAL_ERROR "check_riscv: FAILED: the detector missed ${_must} in uses_long_multiply.cpp on rv32iac "
-                        "(caught: '${_caught_mul}'): the check above cannot be trusted")
-  endif()
-endforeach()
+srl_cross_require_caught(check_riscv "uses_long_multiply.cpp on rv32iac" "${_caught_mul}" __mulsi3 __muldi3)
 list(APPEND _caught ${_caught_mul})
 string(REPLACE ";" ", " _caught_text "${_caught}")
 message(STATUS "check_riscv: negative controls caught: ${_caught_text}")

@@ -52,3 +52,14 @@ function(srl_cross_symbols tag nm obj out_var)
   list(REMOVE_DUPLICATES _found)
   set(${out_var} "${_found}" PARENT_SCOPE)
 endfunction()
+
+# srl_cross_require_caught(<tag> <what> <caught> <symbol>...): fails the test unless every
+# SYMBOL is in the list CAUGHT, the detector's findings in the negative control WHAT.
+function(srl_cross_require_caught tag what caught)
+  foreach(_must IN LISTS ARGN)
+    if(NOT _must IN_LIST caught)
+      message(FATAL_ERROR "${tag}: FAILED: the detector missed ${_must} in ${what} "
+                          "(caught: '${caught}'): the check above cannot be trusted")
+    endif()
+  endforeach()
+endfunction()
