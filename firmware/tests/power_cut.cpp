@@ -30,6 +30,7 @@
 
 #include "srl_fw/args.hpp"
 #include "srl_fw/console.hpp"
+#include "srl_fw/program.hpp"
 #include "srl_fw/runtime.hpp"
 #include "srl_fw/semihost.hpp"
 #include "srl_fw/semihost_flash.hpp"
@@ -37,17 +38,14 @@
 #include "srl_io/text.hpp"
 #include "srl_io/trace.hpp"
 
-#define SRL_FW_STRINGIFY2(x) #x
-#define SRL_FW_STRINGIFY(x) SRL_FW_STRINGIFY2(x)
-
 namespace {
 
 using srl_fw::parse_u64;
 using srl_fw::starts_with;
-
-using Scalar = SRL_FW_SCALAR;
-using AgentType = srl::SRL_FW_LEARNER<Scalar, SRL_FW_IN, SRL_FW_HIDDEN, SRL_FW_OUT>;
-constexpr const char* learner_name = SRL_FW_STRINGIFY(SRL_FW_LEARNER);
+using srl_fw::program::AgentType;
+using srl_fw::program::learner_name;
+using srl_fw::program::Scalar;
+constexpr const char* program_name = "power_cut";
 
 // What is saved: the run's counters (trials done, learned, rejected, and the data set's byte
 // offset of the next row: 4 x u64, little-endian), then the Agent's checkpoint.
@@ -155,11 +153,7 @@ std::uint64_t get_u64(const std::uint8_t* p) {
     return v;
 }
 
-void fail(const char* what, const char* detail) {
-    srl_io::Line line;
-    line.str("power_cut: error: ").str(what).str(detail).put('\n');
-    srl_fw::eprint(line);
-}
+void fail(const char* what, const char* detail) { srl_fw::program::fail(program_name, what, detail); }
 
 [[noreturn]] void lose_power(const char* where) {
     srl_io::Line line;
@@ -255,12 +249,9 @@ int main() {
         return 2;
     }
 
-    // The trial loop of srl_io::run_trace, started at trial result.rows.
-    using tr = srl::scalar_traits<Scalar>;
-    constexpr std::size_t In = AgentType::inputs;
-    constexpr std::size_t Out = AgentType::outputs;
+    // The trial loop of srl_io::run_trace, started at trial result.rows, with a checkpoint
+    // every `every` rows.
     srl_io::CsvReader<DataFile> csv(data);  // on a resumed run, its line numbers count from the offset
-    std::array<double, In + Out> row{};
     if (result.rows == 0U) {
         line.clear();
         srl_io::trace_header<AgentType>(line, learner_name, SRL_FW_SEED);
@@ -268,38 +259,10 @@ int main() {
     }
     typename AgentType::state_type state{};
     typename AgentType::action_type target{};
-    typename AgentType::action_type action{};
     std::uint64_t saves = 0;
-    for (;;) {
-        const srl_io::CsvResult got = csv.read_row(row);
-        if (got == srl_io::CsvResult::end) break;
-        if (got == srl_io::CsvResult::error) {
-            result.data_error = true;
-            result.error = csv.error();
-            break;
-        }
-        for (std::size_t i = 0; i < In; ++i) state[i] = tr::from_double(row[i]);
-        for (std::size_t j = 0; j < Out; ++j) target[j] = tr::from_double(row[In + j]);
-        line.clear();
-        line.dec(result.rows).put(' ');
-        const srl::Status acted = agent->act(state, action);
-        if (acted != srl::Status::ok) {
-            line.str("- act=").dec(static_cast<unsigned>(acted));
-            ++result.rejected;
-        } else {
-            const Scalar r = srl::reward(target, action);
-            line.hex(srl_io::raw_bits(r), srl_io::raw_hex_digits<Scalar>());
-            const srl::Status learned = agent->learn(r);
-            if (learned == srl::Status::ok) {
-                ++result.learned;
-            } else {
-                line.str(" learn=").dec(static_cast<unsigned>(learned));
-                ++result.rejected;
-            }
-        }
-        line.put('\n');
+    while (srl_io::next_trial<AgentType>(csv, state, target, result)) {
+        srl_io::trace_trial(*agent, state, target, line, result);
         out.write(line);
-        ++result.rows;
 
         if (cut == Cut::trial && result.rows == cut_number + 1U) lose_power("between checkpoints");
         if (result.rows % every != 0U) continue;
@@ -340,19 +303,12 @@ int main() {
         }
     }
 
-    line.clear();
-    line.str("end trials=").dec(result.rows).str(" learned=").dec(result.learned).str(" rejected=").dec(result.rejected);
-    line.put('\n');
+    srl_io::trace_end(line, result);
     out.write(line);
     out.close();
     flash.close();
 
-    line.clear();
-    line.str("power_cut: ")
-        .str(learner_name)
-        .put('<')
-        .str(tr::name)
-        .str("> ")
+    srl_fw::program::describe(line, program_name)
         .dec(result.rows)
         .str(" trials, ")
         .dec(saves)
@@ -360,27 +316,12 @@ int main() {
         .dec(record_size)
         .str(" B in ")
         .dec(Store::slot_size)
-        .str(" B slots; static RAM ")
-        .dec(srl_fw::static_ram_bytes())
-        .str(" B, stack peak ")
-        .dec(srl_fw::stack_peak_bytes())
-        .str(" B\n");
-    srl_fw::eprint(line);
+        .str(" B slots; ");
+    srl_fw::program::print_memory(line);
     if (cut != Cut::none) {
         fail("the run ended before the power cut", "");
         return 4;
     }
-    if (!out.ok()) {
-        fail("writing the trace failed", "");
-        return 2;
-    }
-    if (result.data_error) {
-        line.clear();
-        line.str("power_cut: error: ");
-        srl_io::format_data_error(line, data_path, result.error);
-        line.put('\n');
-        srl_fw::eprint(line);
-        return 1;
-    }
-    return 0;
+    return srl_fw::program::finish(program_name, out, result, data_path);
 }
+

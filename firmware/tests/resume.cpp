@@ -20,32 +20,24 @@
 
 #include "srl_fw/args.hpp"
 #include "srl_fw/console.hpp"
-#include "srl_fw/runtime.hpp"
+#include "srl_fw/program.hpp"
 #include "srl_io/csv.hpp"
-#include "srl_io/text.hpp"
 #include "srl_io/trace.hpp"
-
-#define SRL_FW_STRINGIFY2(x) #x
-#define SRL_FW_STRINGIFY(x) SRL_FW_STRINGIFY2(x)
 
 namespace {
 
 using srl_fw::parse_u64;
 using srl_fw::starts_with;
-
-using Scalar = SRL_FW_SCALAR;
-using AgentType = srl::SRL_FW_LEARNER<Scalar, SRL_FW_IN, SRL_FW_HIDDEN, SRL_FW_OUT>;
-constexpr const char* learner_name = SRL_FW_STRINGIFY(SRL_FW_LEARNER);
+using srl_fw::program::AgentType;
+using srl_fw::program::learner_name;
+using srl_fw::program::Scalar;
+constexpr const char* program_name = "srl_resume";
 constexpr std::size_t checkpoint_bytes = srl::checkpoint_size<AgentType>;
 
 alignas(AgentType) unsigned char agent_storage[sizeof(AgentType)];
 std::uint8_t checkpoint[checkpoint_bytes + 1];  // one more: a longer file is noticed
 
-void fail(const char* what, const char* detail) {
-    srl_io::Line line;
-    line.str("srl_resume: error: ").str(what).str(detail).put('\n');
-    srl_fw::eprint(line);
-}
+void fail(const char* what, const char* detail) { srl_fw::program::fail(program_name, what, detail); }
 
 }  // namespace
 
@@ -122,17 +114,8 @@ int main() {
     out.close();
 
     srl_io::Line line;
-    line.str("srl_resume: ")
-        .str(learner_name)
-        .put('<')
-        .str(srl::scalar_traits<Scalar>::name)
-        .put(',')
-        .dec(SRL_FW_IN)
-        .put(',')
-        .dec(SRL_FW_HIDDEN)
-        .put(',')
-        .dec(SRL_FW_OUT)
-        .str("> loaded a ")
+    srl_fw::program::describe(line, program_name)
+        .str("loaded a ")
         .dec(size)
         .str("-byte checkpoint after ")
         .dec(resumed_after)
@@ -142,17 +125,5 @@ int main() {
         .dec(result.rows)
         .str(" rows\n");
     srl_fw::eprint(line);
-    if (!out.ok()) {
-        fail("writing the trace failed", "");
-        return 2;
-    }
-    if (result.data_error) {
-        line.clear();
-        line.str("srl_resume: error: ");
-        srl_io::format_data_error(line, data_path, result.error);
-        line.put('\n');
-        srl_fw::eprint(line);
-        return 1;
-    }
-    return 0;
+    return srl_fw::program::finish(program_name, out, result, data_path);
 }

@@ -74,6 +74,67 @@ void trace_header(Line& line, const char* learner_name, std::uint64_t seed, std:
     line.put('\n');
 }
 
+// Reads the next row of `csv` (Agent::inputs state values, then Agent::outputs targets) into
+// `state` and `target`. False at the end of the data, or on a data error (recorded in `result`).
+template <class Agent, class Source>
+bool next_trial(CsvReader<Source>& csv, typename Agent::state_type& state, typename Agent::action_type& target,
+                TraceResult& result) {
+    using tr = srl::scalar_traits<typename Agent::scalar_type>;
+    constexpr std::size_t In = Agent::inputs;
+    constexpr std::size_t Out = Agent::outputs;
+    std::array<double, In + Out> row{};
+    const CsvResult got = csv.read_row(row);
+    if (got == CsvResult::error) {
+        result.data_error = true;
+        result.error = csv.error();
+    }
+    if (got != CsvResult::row) {
+        return false;
+    }
+    for (std::size_t i = 0; i < In; ++i) {
+        state[i] = tr::from_double(row[i]);
+    }
+    for (std::size_t j = 0; j < Out; ++j) {
+        target[j] = tr::from_double(row[In + j]);
+    }
+    return true;
+}
+
+// One traced trial, row result.rows: act(), the reward (eq. 6), learn(), and the row's line in
+// `line` ("<trial> <reward>", with " learn=<status>" or as "<trial> - act=<status>" when refused),
+// counted in `result`.
+template <class Agent>
+void trace_trial(Agent& agent, const typename Agent::state_type& state, const typename Agent::action_type& target,
+                 Line& line, TraceResult& result) {
+    typename Agent::action_type action{};
+    line.clear();
+    line.dec(result.rows).put(' ');
+    const srl::Status acted = agent.act(state, action);
+    if (acted != srl::Status::ok) {
+        line.str("- act=").dec(static_cast<unsigned>(acted));
+        ++result.rejected;
+    } else {
+        const typename Agent::scalar_type r = srl::reward(target, action);
+        line.hex(raw_bits(r), raw_hex_digits<typename Agent::scalar_type>());
+        const srl::Status learned = agent.learn(r);
+        if (learned == srl::Status::ok) {
+            ++result.learned;
+        } else {
+            line.str(" learn=").dec(static_cast<unsigned>(learned));
+            ++result.rejected;
+        }
+    }
+    line.put('\n');
+    ++result.rows;
+}
+
+// The trace's last line: "end trials=<rows> learned=<n> rejected=<n>".
+inline void trace_end(Line& line, const TraceResult& result) {
+    line.clear();
+    line.str("end trials=").dec(result.rows).str(" learned=").dec(result.learned).str(" rejected=").dec(result.rejected);
+    line.put('\n');
+}
+
 // Runs `agent` over the rows of `csv` (each row: Agent::inputs state values, then
 // Agent::outputs targets), at most `max_trials` rows (0 = all), writing the trace to `sink`
 // (anything with write(const Line&)). The header names `learner_name` and `seed`, the
@@ -84,36 +145,15 @@ void trace_header(Line& line, const char* learner_name, std::uint64_t seed, std:
 template <class Agent, class Source, class Sink, class AtStart = NoStartHook>
 TraceResult run_trace(Agent& agent, const char* learner_name, std::uint64_t seed, CsvReader<Source>& csv,
                       Sink& sink, std::uint64_t max_trials = 0, TraceStart start = {}, AtStart&& at_start = {}) {
-    using T = typename Agent::scalar_type;
-    using tr = srl::scalar_traits<T>;
-    constexpr std::size_t In = Agent::inputs;
-    constexpr std::size_t Out = Agent::outputs;
-
     TraceResult result;
     Line line;
     trace_header<Agent>(line, learner_name, seed, start.from);
     sink.write(line);
 
-    std::array<double, In + Out> row{};
     typename Agent::state_type state{};
     typename Agent::action_type target{};
     typename Agent::action_type action{};
-    while (max_trials == 0U || result.rows < max_trials) {
-        const CsvResult got = csv.read_row(row);
-        if (got == CsvResult::end) {
-            break;
-        }
-        if (got == CsvResult::error) {
-            result.data_error = true;
-            result.error = csv.error();
-            break;
-        }
-        for (std::size_t i = 0; i < In; ++i) {
-            state[i] = tr::from_double(row[i]);
-        }
-        for (std::size_t j = 0; j < Out; ++j) {
-            target[j] = tr::from_double(row[In + j]);
-        }
+    while ((max_trials == 0U || result.rows < max_trials) && next_trial<Agent>(csv, state, target, result)) {
         if (result.rows == start.from) {
             at_start(agent);
             result.started = true;
@@ -125,26 +165,8 @@ TraceResult run_trace(Agent& agent, const char* learner_name, std::uint64_t seed
             ++result.rows;
             continue;
         }
-        line.clear();
-        line.dec(result.rows).put(' ');
-        const srl::Status acted = agent.act(state, action);
-        if (acted != srl::Status::ok) {
-            line.str("- act=").dec(static_cast<unsigned>(acted));
-            ++result.rejected;
-        } else {
-            const T r = srl::reward(target, action);
-            line.hex(raw_bits(r), raw_hex_digits<T>());
-            const srl::Status learned = agent.learn(r);
-            if (learned == srl::Status::ok) {
-                ++result.learned;
-            } else {
-                line.str(" learn=").dec(static_cast<unsigned>(learned));
-                ++result.rejected;
-            }
-        }
-        line.put('\n');
+        trace_trial(agent, state, target, line, result);
         sink.write(line);
-        ++result.rows;
     }
     if (result.rows == 0U && !result.data_error) {
         result.data_error = true;
@@ -157,9 +179,7 @@ TraceResult run_trace(Agent& agent, const char* learner_name, std::uint64_t seed
         at_start(agent);  // the trace ends where it starts: the hook runs after the last row
         result.started = true;
     }
-    line.clear();
-    line.str("end trials=").dec(result.rows).str(" learned=").dec(result.learned).str(" rejected=").dec(result.rejected);
-    line.put('\n');
+    trace_end(line, result);
     sink.write(line);
     return result;
 }
