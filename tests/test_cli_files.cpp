@@ -11,6 +11,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "temp_files.hpp"
+
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -36,28 +38,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        path = fs::temp_directory_path() / ("srl_test_cli_files_" + std::to_string(::getpid()));
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
-
-const fs::path& temp_dir() {
-    static TempDir dir;
-    return dir.path;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+const fs::path& temp_dir() { return srl_test::temp_dir("srl_test_cli_files"); }
+using srl_test::slurp;
 
 std::size_t count_entries(const fs::path& dir) {
     std::size_t n = 0;

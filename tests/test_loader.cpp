@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "temp_files.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -22,30 +24,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh directory for this process, removed at exit.
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        path = fs::temp_directory_path() / ("srl_test_loader_" + std::to_string(::getpid()));
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
-
-const fs::path& temp_dir() {
-    static TempDir dir;
-    return dir.path;
-}
+const fs::path& temp_dir() { return srl_test::temp_dir("srl_test_loader"); }
 
 std::string write_file(const std::string& name, const std::string& text) {
-    const fs::path p = temp_dir() / name;
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-    return p.string();
+    return srl_test::write_text(temp_dir() / name, text);
 }
 
 // Loads `text` from a file called `name` and checks it is rejected at (line, column) with a
