@@ -21,7 +21,6 @@ Independent truth used:
 import math
 import os
 import sys
-import traceback
 
 import numpy as np
 from scipy import stats
@@ -29,6 +28,7 @@ from scipy import stats
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.normpath(os.path.join(HERE, "..", "..", "host", "experiment")))
 sys.dont_write_bytecode = True  # leave no __pycache__ in the source tree
+import checks  # noqa: E402  (this folder: the runner)
 import report  # noqa: E402
 
 CHECKS = []
@@ -288,18 +288,7 @@ def randomization_agrees_with_the_f_test_where_its_assumptions_hold():
 
 
 def main():
-    passed = failed = 0
-    for fn in CHECKS:
-        try:
-            fn()
-            passed += 1
-            print(f"ok   {fn.__name__}")
-        except Exception:
-            failed += 1
-            print(f"FAIL {fn.__name__}")
-            traceback.print_exc()
-    print(f"{passed} passed, {failed} failed")
-    return 1 if failed else 0
+    return checks.run(CHECKS)
 
 
 if __name__ == "__main__":

@@ -29,7 +29,6 @@ import os
 import subprocess
 import sys
 import tempfile
-import traceback
 
 import numpy as np
 from scipy import stats
@@ -38,6 +37,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "host", "experiment", "report.py"))
 sys.path.insert(0, os.path.dirname(SCRIPT))
 sys.dont_write_bytecode = True  # leave no __pycache__ in the source tree
+import checks  # noqa: E402  (this folder: the runner)
 import report  # noqa: E402
 
 LEARNERS = list(report.LEARNERS)  # the registry's (include/srl/learners.def)
@@ -557,20 +557,7 @@ def one_run_is_reported_as_untestable():
 
 
 def main():
-    passed = failed = 0
-    for fn in CHECKS:
-        try:
-            fn()
-            passed += 1
-            print(f"ok   {fn.__name__}")
-        except Exception:
-            failed += 1
-            print(f"FAIL {fn.__name__}")
-            traceback.print_exc()
-    if "tmp" in E2E:
-        E2E["tmp"].cleanup()
-    print(f"{passed} passed, {failed} failed")
-    return 1 if failed else 0
+    return checks.run(CHECKS, E2E["tmp"].cleanup if "tmp" in E2E else None)
 
 
 if __name__ == "__main__":
