@@ -41,11 +41,8 @@ include("${CMAKE_CURRENT_LIST_DIR}/symbols.cmake")
 # ---- 1. the fixed-point learners on a Cortex-M0: no floating point at all
 set(_obj "${WORK_DIR}/fixed_agent_m0.o")
 srl_cross_compile(check_arm "${SRL_ARM_CXX}" "${_src}/fixed_agent_m0.cpp" "${_obj}" ${_common} ${_m0})
-srl_cross_symbols(check_arm "${SRL_ARM_NM}" "${_obj}" _bad ${SRL_FLOAT_SYMBOL_PATTERNS})
-if(_bad)
-  string(REPLACE ";" ", " _bad "${_bad}")
-  message(FATAL_ERROR "check_arm: FAILED: the fixed-point learners use floating point on a Cortex-M0: ${_bad}")
-endif()
+srl_cross_require_none(check_arm "${SRL_ARM_NM}" "${_obj}" "the fixed-point learners use floating point on a Cortex-M0"
+  ${SRL_FLOAT_SYMBOL_PATTERNS})
 message(STATUS "check_arm: Agent<q16_16> and Agent<q4_12> (every learner, the paper's shapes) on cortex-m0: "
                "no soft-float helper, no libm symbol")
 

@@ -48,17 +48,11 @@ set(_multiply_patterns "^__mul[sd]i3$")
 # ---- 1. the fixed-point learners on RV32IMAC: no floating point, no multiply helper
 set(_obj "${WORK_DIR}/fixed_agent_rv32imac.o")
 srl_cross_compile(check_riscv "${SRL_RISCV_CXX}" "${_src}/fixed_agent_m0.cpp" "${_obj}" ${_common} ${_imac})
-srl_cross_symbols(check_riscv "${SRL_RISCV_NM}" "${_obj}" _bad ${SRL_FLOAT_SYMBOL_PATTERNS})
-if(_bad)
-  string(REPLACE ";" ", " _bad "${_bad}")
-  message(FATAL_ERROR "check_riscv: FAILED: the fixed-point learners use floating point on rv32imac: ${_bad}")
-endif()
-srl_cross_symbols(check_riscv "${SRL_RISCV_NM}" "${_obj}" _bad ${_multiply_patterns})
-if(_bad)
-  string(REPLACE ";" ", " _bad "${_bad}")
-  message(FATAL_ERROR "check_riscv: FAILED: the fixed-point learners call a multiply helper on rv32imac "
-                      "(the M extension has the instructions): ${_bad}")
-endif()
+srl_cross_require_none(check_riscv "${SRL_RISCV_NM}" "${_obj}" "the fixed-point learners use floating point on rv32imac"
+  ${SRL_FLOAT_SYMBOL_PATTERNS})
+srl_cross_require_none(check_riscv "${SRL_RISCV_NM}" "${_obj}"
+  "the fixed-point learners call a multiply helper on rv32imac (the M extension has the instructions)"
+  ${_multiply_patterns})
 message(STATUS "check_riscv: Agent<q16_16> and Agent<q4_12> (every learner, the paper's shapes) on rv32imac: "
                "no soft-float helper, no libm symbol, no __mulsi3/__muldi3")
 

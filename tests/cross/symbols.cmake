@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # What the cross-compiler checks share (check_arm.cmake, check_riscv.cmake): compiling one
-# translation unit, and finding the symbols of an object that match a list of patterns.
+# translation unit, finding the symbols of an object that match a list of patterns, and
+# failing on them.
 # Included by those scripts (cmake -P), not by the build.
 
 # The symbols that betray floating point: libgcc's soft-float helpers (also the names of
@@ -67,4 +68,14 @@ function(srl_cross_require_caught tag what caught)
                           "(caught: '${caught}'): the check above cannot be trusted")
     endif()
   endforeach()
+endfunction()
+
+# srl_cross_require_none(<tag> <nm> <obj> <what> <pattern>...): fails the test, naming WHAT,
+# when OBJ has a symbol that matches one of the patterns.
+function(srl_cross_require_none tag nm obj what)
+  srl_cross_symbols(${tag} "${nm}" "${obj}" _bad ${ARGN})
+  if(_bad)
+    string(REPLACE ";" ", " _bad "${_bad}")
+    message(FATAL_ERROR "${tag}: FAILED: ${what}: ${_bad}")
+  endif()
 endfunction()

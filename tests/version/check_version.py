@@ -21,26 +21,14 @@ Exit status 0 when all agree; 1 with one line per disagreement (file, line, what
 import json
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
 SEMVER = re.compile(r"^(0|[1-9][0-9]*)\.(0|[1-9][0-9]*)\.(0|[1-9][0-9]*)$")
 
 
-def tracked_files(root):
-    """The files of the checkout (git ls-files), or every file under root outside build trees."""
-    try:
-        out = subprocess.run(["git", "-C", root, "ls-files", "-z"], check=True, capture_output=True).stdout
-        if out:
-            return sorted(f for f in out.decode().split("\0") if f and os.path.isfile(os.path.join(root, f)))
-    except (OSError, subprocess.CalledProcessError):
-        pass
-    files = []
-    for d, dirs, names in os.walk(root):
-        dirs[:] = sorted(x for x in dirs if x != ".git" and not x.startswith("build"))
-        files += [os.path.relpath(os.path.join(d, n), root) for n in names]
-    return sorted(files)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from spdx import files as tracked_files  # noqa: E402  (the checkout's files: git ls-files, or a walk)
 
 
 def read_lines(root, rel):
