@@ -17,6 +17,10 @@ function(srl_add_catch_test name)
   cmake_parse_arguments(ARG "" "PREFIX" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE srl_catch_main srl::srl srl_warnings ${ARG_LIBS})
+  # Release test programs at -O2, the level of the firmware's -O2 builds: a third less compile
+  # time than -O3 for the same checks. The srl tool, srl_trace's callers and the experiment
+  # library stay at the preset's -O3, and the replication tests check their output at it.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O2>)
   if(NOT DEFINED ARG_PREFIX)
     string(REGEX REPLACE "^test_" "" ARG_PREFIX "${name}:")
   endif()
