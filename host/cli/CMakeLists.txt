@@ -4,6 +4,7 @@ add_executable(srl_cli
   main.cpp
   cmd_dataset.cpp
   cmd_replicate.cpp
+  cmd_study.cpp
   cmd_accuracy.cpp
   lock.cpp)
 set_target_properties(srl_cli PROPERTIES OUTPUT_NAME srl)
@@ -29,11 +30,13 @@ if(SRL_INSTALL)
   # The report reads the registry and the paper's Table 1 beside itself when installed (registry.py).
   install(FILES
     ${PROJECT_SOURCE_DIR}/host/experiment/report.py
+    ${PROJECT_SOURCE_DIR}/host/experiment/study.py
     ${PROJECT_SOURCE_DIR}/host/experiment/registry.py
     ${PROJECT_SOURCE_DIR}/host/experiment/paper_table1.csv
     ${PROJECT_SOURCE_DIR}/include/srl/learners.def
     ${PROJECT_SOURCE_DIR}/host/data/include/srl/host/datasets.def
     ${PROJECT_SOURCE_DIR}/host/experiment/include/srl/host/scalars.def
+    ${PROJECT_SOURCE_DIR}/host/experiment/include/srl/host/extra_learners.def
     DESTINATION ${CMAKE_INSTALL_DATADIR}/srl OPTIONAL)
   install(TARGETS srl_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -8,6 +8,7 @@
 // command writes into it; manifest.json is removed first and written last, after
 // the files it lists with their SHA-256, so it never vouches for older outputs.
 #include "commands.hpp"
+#include "grid.hpp"
 #include "lock.hpp"
 #include "options.hpp"
 
@@ -56,10 +57,6 @@ using host::ExperimentConfig;
 using host::TaskId;
 using host::TaskResult;
 
-// The limits of the options, as --help and docs/REPLICATION.md state them.
-constexpr std::uint64_t max_runs = 100000;
-constexpr std::uint64_t min_trials = 2, max_trials = 100000000;
-constexpr std::uint64_t max_threads = 1024;
 constexpr std::size_t max_manifest_bytes = 16 << 20;
 
 // ---------------------------------------------------------------- Ctrl-C
@@ -106,16 +103,9 @@ std::string utc_now() {
     return buf;
 }
 
-struct ReplicateOptions {
-    std::size_t runs = 50;
-    std::size_t trials = 20000;
-    std::string scalar = "double";
-    std::size_t threads = 0;
-    std::uint64_t seed = 1;
-    std::string shard = "0/1";
-    std::string out;
-    bool no_report = false;
-    bool no_figures = false;
+struct ReplicateOptions : GridOptions {
+    std::string learners;  // --learners; empty: the paper's six
+    std::uint64_t switch_at = srl::default_switch_at;
 };
 
 // "I/N": two plain decimal numbers, N >= 1 and I < N.
@@ -144,14 +134,14 @@ std::string task_label(const TaskId& t) {
 
 class Progress {
 public:
-    Progress(std::size_t total, std::size_t already, std::size_t trials_per_task)
-        : total_(total), already_(already), trials_(trials_per_task), tty_(isatty(STDERR_FILENO) != 0),
+    Progress(std::size_t total, std::size_t already, std::size_t trials_per_task, std::size_t learners)
+        : total_(total), already_(already), trials_(trials_per_task), learners_(learners), tty_(isatty(STDERR_FILENO) != 0),
           start_(std::chrono::steady_clock::now()) {}
     void show(std::size_t done, bool final = false) const {
         if (!tty_) return;
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         const std::size_t fresh = done - already_;
-        const double rate = secs > 0 ? static_cast<double>(fresh * trials_ * srl::learner_count) / secs : 0.0;
+        const double rate = secs > 0 ? static_cast<double>(fresh * trials_ * learners_) / secs : 0.0;
         const double left = fresh > 0 ? secs / static_cast<double>(fresh) * static_cast<double>(total_ - done) : 0.0;
         const int width = 30;
         const int filled = total_ ? static_cast<int>(width * done / total_) : width;
@@ -167,7 +157,7 @@ public:
     }
 
 private:
-    std::size_t total_, already_, trials_;
+    std::size_t total_, already_, trials_, learners_;
     bool tty_;
     std::chrono::steady_clock::time_point start_;
 };
@@ -186,11 +176,13 @@ std::string python_interpreter() {
     return env != nullptr && *env != '\0' ? env : "/usr/bin/python3";
 }
 
-// Runs the report on `dir`: exit_ok, or exit_failure after an error line and a one-line hint.
-int run_report(const char* tool, const fs::path& dir, bool figures) {
-    const fs::path script = report_script();
+// Runs the report on `dir` (report.py; for a study, study.py <study> beside it): exit_ok, or
+// exit_failure after an error line and a one-line hint.
+int run_report(const char* tool, const fs::path& dir, bool figures, const std::string& study) {
+    const fs::path script = study.empty() ? report_script() : report_script().parent_path() / "study.py";
     const std::string python = python_interpreter();
-    const std::string redraw = python + " " + script.string() + " " + dir.string();
+    const std::string redraw = python + " " + script.string() + (study.empty() ? "" : " " + study) + " " + dir.string();
+    const std::string what = study.empty() ? "table1.md, stats.md, figures" : study + ".md, its CSVs and figures";
     auto hint = [&] {
         std::cerr << tool << ": hint: runs.csv, curves.csv and manifest.json are complete; draw the report later with `"
                   << redraw << "` (Python 3 with numpy, scipy and matplotlib; SRL_PYTHON names the interpreter), "
@@ -202,7 +194,9 @@ int run_report(const char* tool, const fs::path& dir, bool figures) {
                   << "' is missing (set SRL_REPORT_SCRIPT, or pass --no-report)\n";
         return exit_failure;
     }
-    std::vector<std::string> args = {python, script.string(), dir.string()};
+    std::vector<std::string> args = {python, script.string()};
+    if (!study.empty()) args.push_back(study);
+    args.push_back(dir.string());
     if (!figures) args.emplace_back("--no-figures");
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
@@ -228,14 +222,21 @@ int run_report(const char* tool, const fs::path& dir, bool figures) {
     const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
                             : WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
                                                   : "unknown status";
-    std::cerr << tool << ": error: the report (table1.md, stats.md, figures) failed (" << python << ", " << how
-              << ")\n";
+    std::cerr << tool << ": error: the report (" << what << ") failed (" << python << ", " << how << ")\n";
     hint();
     return exit_failure;
 }
 
+// The configuration; "learners" only when it is not the paper's six (the default), "switch_at"
+// only when a hybrid schedule is among them (a hybrid named slug@N keeps its own N).
 json config_json(const ExperimentConfig& c, std::size_t runs) {
-    return json{{"trials", c.trials}, {"seed", c.seed}, {"scalar", c.scalar}, {"runs", runs}};
+    json j{{"trials", c.trials}, {"seed", c.seed}, {"scalar", c.scalar}, {"runs", runs}};
+    if (!host::is_paper_set(c.learners)) {
+        j["learners"] = host::learner_labels(c);
+        for (const host::LearnerChoice& l : c.learners)
+            if (host::host_learner(l.id).hybrid() && l.label.find('@') == std::string::npos) j["switch_at"] = l.switch_at;
+    }
+    return j;
 }
 
 // ---------------------------------------------------------------- manifest.json
@@ -322,15 +323,25 @@ bool prepare_output(const char* tool, const fs::path& dir, DirLock& lock) {
     return true;
 }
 
+// The report's files, for the closing line: " table1.md stats.md figure1-*.png ...".
+std::string report_files(const std::string& study, bool report, bool figures) {
+    if (!report) return "";
+    if (!study.empty()) return " " + study + ".md " + study + "-*.csv" + (figures ? " " + study + "-*.png" : "");
+    return figures ? " table1.md stats.md figure1-*.png figure2-*.png" : " table1.md stats.md";
+}
+
 // Writes runs.csv, curves.csv and run_curves.csv from a complete grid, then manifest.json (with their SHA-256),
-// then the report (table1.md, stats.md, figures), which reads the manifest.
+// then the report (table1.md, stats.md, figures; or a study's), which reads the manifest.
 int finalize(const char* tool, const fs::path& out, const ExperimentConfig& config, std::size_t runs,
-             const std::vector<TaskResult>& results, json manifest, bool report, bool figures) {
+             const std::vector<TaskResult>& results, json manifest, bool report, bool figures,
+             const std::string& study) {
     std::string error;
+    const std::vector<std::string> labels = host::learner_labels(config);
     try {
-        if (!host::write_runs_csv((out / "runs.csv").string(), results, &error) ||
-            !host::write_curves_csv((out / "curves.csv").string(), results, runs, config.trials, &error) ||
-            !host::write_run_curves_csv((out / "run_curves.csv").string(), results, runs, config.trials, &error)) {
+        if (!host::write_runs_csv((out / "runs.csv").string(), labels, results, &error) ||
+            !host::write_curves_csv((out / "curves.csv").string(), labels, results, runs, config.trials, &error) ||
+            !host::write_run_curves_csv((out / "run_curves.csv").string(), labels, results, runs, config.trials,
+                                        &error)) {
             std::cerr << tool << ": error: " << error << '\n';
             return exit_failure;
         }
@@ -352,7 +363,7 @@ int finalize(const char* tool, const fs::path& out, const ExperimentConfig& conf
         std::cerr << tool << ": error: " << error << '\n';
         return exit_failure;
     }
-    return report ? run_report(tool, out, figures) : exit_ok;
+    return report ? run_report(tool, out, figures, study) : exit_ok;
 }
 
 // What load_parts found.
@@ -364,12 +375,12 @@ struct PartsFound {
 
 // Loads the part of every task that has a valid one under `dirs`.
 PartsFound load_parts(const std::vector<fs::path>& dirs, const std::vector<TaskId>& tasks, std::uint64_t hash,
-                      std::size_t trials, std::vector<std::optional<TaskResult>>& results) {
+                      std::size_t trials, std::size_t learners, std::vector<std::optional<TaskResult>>& results) {
     PartsFound found;
     for (std::size_t i = 0; i < tasks.size(); ++i) {
         for (const fs::path& d : dirs) {
             const fs::path p = d / "parts" / host::part_name(tasks[i].dataset, tasks[i].run);
-            host::PartRead r = host::read_part(p.string(), hash, trials);
+            host::PartRead r = host::read_part(p.string(), hash, trials, learners);
             if (r.state == host::PartState::missing) continue;
             if (r.state == host::PartState::ok &&
                 (r.result->run != tasks[i].run || r.result->dataset.arm != tasks[i].dataset.arm ||
@@ -389,17 +400,20 @@ PartsFound load_parts(const std::vector<fs::path>& dirs, const std::vector<TaskI
     return found;
 }
 
-json base_manifest(const char* tool, const ExperimentConfig& config, std::size_t runs) {
-    return json{{"tool", tool},
-                {"version", srl::version::string},
-                {"git_revision", SRL_GIT_REVISION},
-                {"source_hash", host::source_hash()},
-                {"config", config_json(config, runs)}};
+json base_manifest(const char* tool, const ExperimentConfig& config, std::size_t runs, const std::string& study) {
+    json m{{"tool", tool},
+           {"version", srl::version::string},
+           {"git_revision", SRL_GIT_REVISION},
+           {"source_hash", host::source_hash()},
+           {"config", config_json(config, runs)}};
+    if (!study.empty()) m["study"] = study;
+    return m;
 }
 
-// ---------------------------------------------------------------- srl replicate
-int run_replicate(const ReplicateOptions& o) {
-    const char* tool = "srl replicate";
+}  // namespace
+
+// ---------------------------------------------------------------- the grid (srl replicate, srl study)
+int run_grid(const char* tool, const GridOptions& o, const GridJob& job) {
     std::size_t shard = 0, shards = 1;
     std::string error;
     if (!parse_shard(o.shard, shard, shards, error)) {
@@ -426,7 +440,8 @@ int run_replicate(const ReplicateOptions& o) {
     host::remove_temporaries(parts.string());
     if (!retire_manifest(tool, out)) return exit_failure;
 
-    const ExperimentConfig config{o.trials, o.seed, o.scalar};
+    const ExperimentConfig config{o.trials, o.seed, o.scalar, job.learners};
+    const std::size_t learner_total = config.learners.size();
     const std::uint64_t hash = host::config_hash(config);
     const std::vector<TaskId> all = host::grid(o.runs);
     const std::vector<TaskId> mine = host::shard_slice(all, shard, shards);
@@ -434,7 +449,7 @@ int run_replicate(const ReplicateOptions& o) {
 
     // resume: what a previous run of this command completed is on disk
     std::vector<std::optional<TaskResult>> results(mine.size());
-    const PartsFound found = load_parts({out}, mine, hash, o.trials, results);
+    const PartsFound found = load_parts({out}, mine, hash, o.trials, learner_total, results);
     if (!found.blocked.empty()) {
         for (const std::string& b : found.blocked) std::cerr << tool << ": error: " << b << '\n';
         return exit_failure;
@@ -477,7 +492,7 @@ int run_replicate(const ReplicateOptions& o) {
             started_threads = pool.start(threads, &note);
             if (!note.empty()) std::cerr << tool << ": note: " << note << '\n';
         }
-        Progress progress(mine.size(), already, o.trials);
+        Progress progress(mine.size(), already, o.trials, learner_total);
         auto last_shown = std::chrono::steady_clock::now() - std::chrono::seconds(1);
         while (!pool.finished()) {
             if (writer.failed()) pool.stop();
@@ -506,7 +521,7 @@ int run_replicate(const ReplicateOptions& o) {
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::size_t done = already + writer.written();
-    if (!told) Progress(mine.size(), already, o.trials).show(done, true);
+    if (!told) Progress(mine.size(), already, o.trials, learner_total).show(done, true);
 
     if (writer.failed() || pool.failed()) {
         std::cerr << tool << ": error: " << (writer.failed() ? writer.error() : pool.error()) << "; the " << done
@@ -519,8 +534,8 @@ int run_replicate(const ReplicateOptions& o) {
         return exit_interrupted;
     }
 
-    const std::size_t fresh_trials = (mine.size() - already) * o.trials * srl::learner_count;
-    json manifest = base_manifest(tool, config, o.runs);
+    const std::size_t fresh_trials = (mine.size() - already) * o.trials * learner_total;
+    json manifest = base_manifest(tool, config, o.runs, job.study);
     manifest["options"] = {{"threads", started_threads ? started_threads : threads},
                            {"shard", o.shard},
                            {"report", !o.no_report},
@@ -533,7 +548,7 @@ int run_replicate(const ReplicateOptions& o) {
                              {"trials_computed", fresh_trials},
                              {"trials_per_second", wall > 0 ? static_cast<double>(fresh_trials) / wall : 0.0}};
     std::printf("benchmark: %zu trials (%zu learner runs of %zu trials) in %.2f s wall on %zu threads: %.3g trials/s\n",
-                fresh_trials, (mine.size() - already) * srl::learner_count, o.trials, wall,
+                fresh_trials, (mine.size() - already) * learner_total, o.trials, wall,
                 started_threads ? started_threads : threads,
                 wall > 0 ? static_cast<double>(fresh_trials) / wall : 0.0);
     if (shards > 1) {
@@ -548,12 +563,31 @@ int run_replicate(const ReplicateOptions& o) {
     std::vector<TaskResult> complete;
     complete.reserve(results.size());
     for (auto& r : results) complete.push_back(std::move(*r));
-    const int rc = finalize(tool, out, config, o.runs, complete, manifest, !o.no_report, !o.no_figures);
+    const int rc = finalize(tool, out, config, o.runs, complete, manifest, !o.no_report, !o.no_figures, job.study);
     if (rc == exit_ok)
         std::printf("results in %s: runs.csv curves.csv run_curves.csv manifest.json%s\n", out.string().c_str(),
-                    o.no_report ? ""
-                                : (o.no_figures ? " table1.md stats.md" : " table1.md stats.md figure1-*.png figure2-*.png"));
+                    report_files(job.study, !o.no_report, !o.no_figures).c_str());
     return rc;
+}
+
+namespace {
+
+// ---------------------------------------------------------------- srl replicate
+int run_replicate(const ReplicateOptions& o) {
+    const char* tool = "srl replicate";
+    if (!host::is_scalar(o.scalar)) {
+        std::string known;
+        for (const auto& s : host::scalar_names()) known += (known.empty() ? "" : ", ") + s;
+        std::cerr << tool << ": error: --scalar '" << o.scalar << "' is not one of: " << known << '\n';
+        return exit_usage;
+    }
+    GridJob job;
+    std::string error;
+    if (!o.learners.empty() && !host::parse_learners(o.learners, o.switch_at, o.scalar, job.learners, error)) {
+        std::cerr << tool << ": error: " << error << '\n';
+        return exit_usage;
+    }
+    return run_grid(tool, o, job);
 }
 
 // ---------------------------------------------------------------- srl merge
@@ -601,12 +635,35 @@ bool parse_config(const json& config, ExperimentConfig& c, std::size_t& runs, st
     c.trials = static_cast<std::size_t>(trials);
     c.scalar = config["scalar"].get<std::string>();
     runs = static_cast<std::size_t>(r);
+    // the learners: absent for the paper's six; a hybrid's switch trial in switch_at or slug@N
+    std::uint64_t switch_at = srl::default_switch_at;
+    if (config.contains("switch_at") && !config_number(config, "switch_at", 0, UINT64_MAX, switch_at, error))
+        return false;
+    if (config.contains("learners")) {
+        const json& l = config["learners"];
+        std::string list;
+        bool strings = l.is_array() && !l.empty();
+        for (const json& name : l) {
+            strings = strings && name.is_string();
+            if (strings) list += (list.empty() ? "" : ",") + name.get<std::string>();
+        }
+        std::string why;
+        if (!strings) {
+            error = "config.learners is " + l.dump() + ", not a non-empty list of learner names";
+            return false;
+        }
+        if (!host::parse_learners(list, switch_at, c.scalar, c.learners, why)) {
+            error = "config.learners: " + why;
+            return false;
+        }
+    }
     return true;
 }
 
 int run_merge(const MergeOptions& o) {
     const char* tool = "srl merge";
     std::optional<json> config;
+    std::string study;  // the study the shards belong to ("": a replication)
     json shards = json::array();
     std::vector<fs::path> dirs;
     for (const std::string& d : o.dirs) {
@@ -654,6 +711,13 @@ int run_merge(const MergeOptions& o) {
                       << "': the folder changed or was damaged after it was written\n";
             return exit_failure;
         }
+        const std::string its_study = m->contains("study") && (*m)["study"].is_string() ? (*m)["study"].get<std::string>() : "";
+        if (config && its_study != study) {
+            std::cerr << tool << ": error: '" << path.string() << "' is " << (its_study.empty() ? "a replication" : "the study " + its_study)
+                      << ", the first folder " << (study.empty() ? "a replication" : "the study " + study) << '\n';
+            return exit_failure;
+        }
+        study = its_study;
         config = (*m)["config"];
         for (const auto& s : (*m)["shards"]) shards.push_back(s);
         dirs.emplace_back(d);
@@ -664,7 +728,7 @@ int run_merge(const MergeOptions& o) {
     parse_config(*config, c, runs, error);  // checked above
     const std::vector<TaskId> all = host::grid(runs);
     std::vector<std::optional<TaskResult>> results(all.size());
-    const PartsFound found = load_parts(dirs, all, host::config_hash(c), c.trials, results);
+    const PartsFound found = load_parts(dirs, all, host::config_hash(c), c.trials, c.learners.size(), results);
     if (!found.blocked.empty() || !found.invalid.empty()) {
         const auto& unusable = found.blocked.empty() ? found.invalid : found.blocked;
         for (std::size_t i = 0; i < unusable.size() && i < 3; ++i)
@@ -683,53 +747,73 @@ int run_merge(const MergeOptions& o) {
     const fs::path out(o.out);
     DirLock lock;
     if (!prepare_output(tool, out, lock) || !retire_manifest(tool, out)) return exit_failure;
-    json manifest = base_manifest(tool, c, runs);
+    json manifest = base_manifest(tool, c, runs, study);
     manifest["config"] = *config;
     manifest["inputs"] = o.dirs;
     manifest["shards"] = shards;
     std::vector<TaskResult> complete;
     complete.reserve(results.size());
     for (auto& r : results) complete.push_back(std::move(*r));
-    const int rc = finalize(tool, out, c, runs, complete, manifest, !o.no_report, !o.no_figures);
+    const int rc = finalize(tool, out, c, runs, complete, manifest, !o.no_report, !o.no_figures, study);
     if (rc == exit_ok) std::printf("merged %zu folders (%zu runs) into %s\n", dirs.size(), all.size(), out.string().c_str());
     return rc;
 }
 
 }  // namespace
 
-void add_replicate_command(CLI::App& app) {
-    auto o = std::make_shared<ReplicateOptions>();
-    CLI::App* cmd = app.add_subcommand(
-        "replicate",
-        "Run the paper's experiment: " + std::to_string(srl::learner_count) + " learners x " +
-            std::to_string(host::dataset_count) +
-            " data sets x runs; writes runs.csv, curves.csv, run_curves.csv, manifest.json and the report (table1.md, stats.md, "
-            "figures) to --out (resumable; --shard for clusters). Exit status: 0 done, 1 failure, 2 bad command "
-            "line, 130 interrupted (Ctrl-C; a second Ctrl-C stops at once).");
-    cmd->add_option("--runs", o->runs, "independent runs per data set and learner")
+void add_grid_options(CLI::App* cmd, GridOptions& o, const std::string& report) {
+    cmd->add_option("--runs", o.runs, "independent runs per data set and learner")
         ->check(integer_in(1, max_runs))
         ->capture_default_str();
-    cmd->add_option("--trials", o->trials, "trials per run (the change is at the half)")
+    cmd->add_option("--trials", o.trials, "trials per run (the change is at the half)")
         ->check(integer_in(min_trials, max_trials))
         ->capture_default_str();
-    std::string scalars;
-    for (const auto& s : host::scalar_names()) scalars += (scalars.empty() ? "" : "|") + s;
-    cmd->add_option("--scalar", o->scalar, "the learners' scalar type: " + scalars)->capture_default_str();
-    cmd->add_option("--threads", o->threads,
+    cmd->add_option("--threads", o.threads,
                     "worker threads, at most " + std::to_string(max_threads) +
                         " (0: one per core); results do not depend on it")
         ->check(integer_in(0, max_threads))
         ->capture_default_str();
-    cmd->add_option("--seed", o->seed, "master seed of data sets and agents (unsigned 64-bit)")
+    cmd->add_option("--seed", o.seed, "master seed of data sets and agents (unsigned 64-bit)")
         ->check(any_u64())
         ->capture_default_str();
-    cmd->add_option("--shard", o->shard, "I/N: run only the deterministic 1/N slice I of the grid (merge later)")
+    cmd->add_option("--shard", o.shard, "I/N: run only the deterministic 1/N slice I of the grid (srl merge later)")
         ->capture_default_str();
-    cmd->add_option("--out", o->out, "output folder (created; completed runs in it are reused; locked while running)")
+    cmd->add_option("--out", o.out, "output folder (created; completed runs in it are reused; locked while running)")
         ->required()
         ->check(non_empty_path);
-    cmd->add_flag("--no-report", o->no_report, "skip table1.md, stats.md and the figures (no Python needed)");
-    cmd->add_flag("--no-figures", o->no_figures, "write table1.md and stats.md but no figures");
+    cmd->add_flag("--no-report", o.no_report, "skip " + report + " (no Python needed)");
+    cmd->add_flag("--no-figures", o.no_figures, "write " + report + " but no figures");
+}
+
+void add_replicate_command(CLI::App& app) {
+    auto o = std::make_shared<ReplicateOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "replicate",
+        "Run the paper's experiment: " + std::to_string(srl::learner_count) + " learners (or --learners) x " +
+            std::to_string(host::dataset_count) +
+            " data sets x runs; writes runs.csv, curves.csv, run_curves.csv, manifest.json and the report (table1.md, stats.md, "
+            "figures) to --out (resumable; --shard for clusters). Exit status: 0 done, 1 failure, 2 bad command "
+            "line, 130 interrupted (Ctrl-C; a second Ctrl-C stops at once).");
+    add_grid_options(cmd, *o, "table1.md, stats.md and the figures");
+    std::string scalars;
+    for (const auto& s : host::scalar_names()) scalars += (scalars.empty() ? "" : "|") + s;
+    cmd->add_option("--scalar", o->scalar, "the learners' scalar type: " + scalars)->capture_default_str();
+    std::string six;
+    for (const host::LearnerChoice& l : host::paper_learners()) six += (six.empty() ? "" : ",") + l.label;
+    cmd->add_option("--learners", o->learners,
+                    "comma-separated learners to run, in the outputs' order (default: the paper's six, " + six +
+                        "); also the 24 rule variants v-<n>-<w><s><g> (n s|u|n, w y|1, s a|q, g y|1; v-s-yay is "
+                        "ssrl, v-s-1q1 reinforce-s) and the hybrid schedules hybrid-u2s, hybrid-n2s, reinforce-u2s, "
+                        "reinforce-n2s (a hybrid also as <slug>@<switch trial>). The six corners run in every "
+                        "scalar; the other variants and the hybrids are built for --scalar " +
+                        host::extra_learner_scalars() + " only")
+        ->check(CLI::Validator(
+            [](std::string& text) { return text.empty() ? std::string("must name at least one learner") : std::string(); },
+            "LIST"));
+    cmd->add_option("--switch-at", o->switch_at,
+                    "the trial at which a hybrid schedule moves its noise to the synapses (0: from the start)")
+        ->check(integer_in(0, max_trials))
+        ->capture_default_str();
     cmd->callback([o] {
         const int rc = run_replicate(*o);
         if (rc != 0) throw CLI::RuntimeError(rc);
@@ -737,7 +821,8 @@ void add_replicate_command(CLI::App& app) {
 
     auto m = std::make_shared<MergeOptions>();
     CLI::App* merge = app.add_subcommand(
-        "merge", "Combine the --out folders of srl replicate shards into the outputs of one unsharded run");
+        "merge",
+        "Combine the --out folders of srl replicate (or srl study) shards into the outputs of one unsharded run");
     merge->add_option("dirs", m->dirs, "shard output folders")->required()->check(CLI::ExistingDirectory);
     merge->add_option("--out", m->out, "where to write the merged outputs (locked while writing)")
         ->required()

@@ -24,6 +24,12 @@ void add_dataset_command(CLI::App& app);
 // `srl replicate` (the paper's experiment grid) and `srl merge` (combine shards).
 void add_replicate_command(CLI::App& app);
 
+// `srl study`: the parent of the studies (cmd_study.cpp), each registered on it by its own
+// add_study_<name>: ablation and hybrid (cmd_study.cpp).
+void add_study_command(CLI::App& app);
+void add_study_ablation(CLI::App& study);
+void add_study_hybrid(CLI::App& study);
+
 // `srl accuracy`: error tables of the fixed-point functions against double.
 void add_accuracy_command(CLI::App& app);
 

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
 
         add_dataset_command(app);
         add_replicate_command(app);
+        add_study_command(app);
         add_accuracy_command(app);
 
         try {

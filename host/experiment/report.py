@@ -14,6 +14,12 @@ out the randomized ANOVA, which needs the per-run curves). The learners, arms an
 the registry's
 (registry.py); the paper's published Table 1 values are paper_table1.csv.
 
+Learners. A folder's learners are manifest.json's config.learners (`srl replicate --learners`;
+absent: the paper's six, the default), in the order of its rows and columns; a hybrid schedule
+may carry its switch trial as slug@N. Table 1 and figure 1 show every learner; the tests of H1
+and H2, the randomized ANOVA and figure 2 are computed for the pairs (and the Quade triple) whose
+learners are all present, and stats.md says which.
+
 Table 1
 -------
 Per data set, learner and window, computed once (table1()) from runs.csv and shown by both
@@ -158,8 +164,11 @@ ALPHA = 0.001
 ARMS = tuple(a.id for a in registry.arms())
 ARM_NAMES = {a.id: a.name for a in registry.arms()}
 SHAPES = tuple(s.data for s in registry.shapes())
-LEARNERS = tuple(l.slug for l in registry.learners())
-LEARNER_NAMES = {l.slug: l.name for l in registry.learners()}
+LEARNERS = tuple(l.slug for l in registry.learners())  # the paper's six: the default set
+# every learner `srl replicate --learners` knows (a hybrid schedule also as slug@N, its switch trial)
+ALL_LEARNERS = tuple(l.slug for l in registry.all_learners())
+HYBRIDS = tuple(l.slug for l in registry.extra_learners() if l.alias)
+LEARNER_NAMES = {l.slug: l.name for l in registry.all_learners()}
 WINDOWS = ("entire", "pre", "post")
 WINDOW_NAMES = {"entire": "entire run", "pre": "last 1k before change", "post": "last 1k of run"}
 # The paper's hypotheses: H1, each S*RL learner against its REINFORCE counterpart; H2 among the
@@ -170,18 +179,36 @@ QUADE_LEARNERS = ("ssrl", "surl", "snrl")
 H2_ORDERED = ((0, 1), (1, 2), (0, 2))  # indices into QUADE_LEARNERS: (better, worse)
 RUNS_HEADER = ["arm", "shape", "learner", "run", "mean_entire", "sd_entire", "mean_pre", "sd_pre",
                "mean_post", "sd_post"]
-CURVES_HEADER = ["arm", "shape", "trial"] + list(LEARNERS) + [l + "_ma100" for l in LEARNERS]
+
+
+def curves_header(learners):
+    return ["arm", "shape", "trial"] + list(learners) + [l + "_ma100" for l in learners]
+
+
+CURVES_HEADER = curves_header(LEARNERS)
 # Colours as in the paper's Figure 1: dark/light blue, green, red for S*RL / REINFORCE; any
-# other learner of the registry takes the next of OTHER_COLOURS, in registry order.
+# other learner takes the next of OTHER_COLOURS (then of the tab20 colour map), in its folder's order.
 COLOURS = {"ssrl": "#0b3d91", "reinforce-s": "#74b3f0",
            "surl": "#0a6b1f", "reinforce-u": "#8fd68a",
            "snrl": "#9e0f0f", "reinforce-n": "#f28b82"}
 OTHER_COLOURS = ("tab:purple", "tab:orange", "tab:brown", "tab:gray", "tab:olive", "tab:cyan", "tab:pink")
-COLOURS.update({l: OTHER_COLOURS[i % len(OTHER_COLOURS)]
-                for i, l in enumerate(l for l in LEARNERS if l not in COLOURS)})
-# Figure 1 draws the H1 pairs first, in the paper's order, then any other learner.
-FIGURE1_ORDER = tuple(l for pair in H1_PAIRS for l in pair) + \
-    tuple(l for l in LEARNERS if not any(l in pair for pair in H1_PAIRS))
+
+
+def colours(learners):
+    """{learner: colour} for a folder's learners: COLOURS, then OTHER_COLOURS and tab20 in order."""
+    others = [l for l in learners if l not in COLOURS]
+    spare = list(OTHER_COLOURS) + [f"C{i}" for i in range(10)]
+    return {**{l: COLOURS[l] for l in learners if l in COLOURS},
+            **{l: spare[i % len(spare)] for i, l in enumerate(others)}}
+
+
+def figure1_order(learners):
+    """Figure 1 draws the H1 pairs first, in the paper's order, then any other learner."""
+    first = tuple(l for pair in H1_PAIRS for l in pair if l in learners)
+    return first + tuple(l for l in learners if l not in first)
+
+
+FIGURE1_ORDER = figure1_order(LEARNERS)
 CONSISTENCY_TOL = 1e-5  # curves.csv vs runs.csv and _ma100 vs its own columns
 PAPER_TABLE1 = os.path.join(HERE, "paper_table1.csv")
 assert all(l in LEARNERS for pair in H1_PAIRS for l in pair) and all(l in LEARNERS for l in QUADE_LEARNERS)
@@ -201,9 +228,26 @@ def dataset_name(arm, shape):
     return f"{ARM_NAMES[arm]} {shape}"
 
 
+def learner_name(label):
+    """A learner's display name: "SSRL"; a hybrid given as slug@N, "Hybrid U2S @N"."""
+    slug, at, switch = label.partition("@")
+    return LEARNER_NAMES[slug] + (f" @{switch}" if at else "")
+
+
+def parse_learner(label):
+    """(slug, switch trial or None) of a learner label; ValueError if it is not one."""
+    slug, at, switch = label.partition("@")
+    if slug not in ALL_LEARNERS:
+        raise ValueError(f"unknown learner {label!r} (the learners: {', '.join(ALL_LEARNERS)})")
+    if at and (slug not in HYBRIDS or not switch.isdigit() or not switch.isascii()):
+        raise ValueError(f"{label!r}: only a hybrid schedule ({', '.join(HYBRIDS)}) takes @<switch trial>, "
+                         "a whole number")
+    return slug, (int(switch) if at else None)
+
+
 def short_name(learner):
     """A learner's name for crowded labels: REINFORCE S -> R-S."""
-    name = LEARNER_NAMES[learner]
+    name = learner_name(learner)
     return "R-" + name[len("REINFORCE "):] if name.startswith("REINFORCE ") else name
 
 
@@ -331,14 +375,14 @@ def h2_verdict(q, posthoc):
     wrong = [(i, j) for (i, j) in H2_ORDERED
              if posthoc[(i, j)]["p"] < ALPHA and posthoc[(i, j)]["t"] < 0]
     if wrong:
-        names = ", ".join(f"{LEARNER_NAMES[QUADE_LEARNERS[j]]} > {LEARNER_NAMES[QUADE_LEARNERS[i]]}"
+        names = ", ".join(f"{learner_name(QUADE_LEARNERS[j])} > {learner_name(QUADE_LEARNERS[i])}"
                           for i, j in wrong)
         return "fails", f"significant in the opposite direction: {names}"
     adjacent = [(0, 1), (1, 2)]
     missing = [(i, j) for (i, j) in adjacent
                if not (posthoc[(i, j)]["p"] < ALPHA and posthoc[(i, j)]["t"] > 0)]
     if missing:
-        names = ", ".join(f"{LEARNER_NAMES[QUADE_LEARNERS[i]]} vs {LEARNER_NAMES[QUADE_LEARNERS[j]]}"
+        names = ", ".join(f"{learner_name(QUADE_LEARNERS[i])} vs {learner_name(QUADE_LEARNERS[j])}"
                           for i, j in missing)
         return "not significant", f"post-hoc not significant: {names}"
     return "holds", "Quade and post-hoc SSRL > SURL > SNRL significant"
@@ -481,6 +525,18 @@ def load_manifest(path):
         raise InputError(f"{path}: \"trials\" must be at least 2, got {m['trials']}")
     if not isinstance(m["scalar"], str):
         raise InputError(f"{path}: \"scalar\" must be a string, got {m['scalar']!r}")
+    # the learners: absent for the paper's six (srl replicate's default), else the --learners list
+    learners = m.get("learners", list(LEARNERS))
+    if not isinstance(learners, list) or not learners or not all(isinstance(l, str) for l in learners):
+        raise InputError(f"{path}: \"learners\" must be a non-empty list of learner names, got {learners!r}")
+    for l in learners:
+        try:
+            parse_learner(l)
+        except ValueError as e:
+            raise InputError(f"{path}: \"learners\": {e}")
+    if len(set(learners)) != len(learners):
+        raise InputError(f"{path}: \"learners\" names a learner twice: {learners!r}")
+    m["learners"] = tuple(learners)
     return m
 
 
@@ -497,9 +553,9 @@ def _number(path, line, column, text, lo=None, hi=None):
     return v
 
 
-def _order_key(arm, shape, learner=None):
+def _order_key(arm, shape, learner=None, learners=LEARNERS):
     key = (ARMS.index(arm), SHAPES.index(shape))
-    return key if learner is None else key + (LEARNERS.index(learner),)
+    return key if learner is None else key + (learners.index(learner),)
 
 
 def _check_header(path, header, expected):
@@ -519,8 +575,10 @@ def _check_header(path, header, expected):
         raise InputError(f"{path} line 1: bad header ({'; '.join(detail)}); expected {','.join(expected)}")
 
 
-def load_runs(path, runs):
-    """Returns {(arm, shape): {learner: {"mean": {window: array[R]}, "sd": {window: array[R]}}}}."""
+def load_runs(path, runs, learners=LEARNERS):
+    """Returns {(arm, shape): {learner: {"mean": {window: array[R]}, "sd": {window: array[R]}}}}.
+
+    `learners`: the folder's (manifest.json), whose order the rows and every result keep."""
     try:
         f = open(path, newline="", encoding="utf-8")
     except FileNotFoundError:
@@ -542,19 +600,20 @@ def load_runs(path, runs):
                 raise InputError(f"{path} line {line}: arm {arm!r} is not one of {', '.join(ARMS)}")
             if shape not in SHAPES:
                 raise InputError(f"{path} line {line}: shape {shape!r} is not one of {', '.join(SHAPES)}")
-            if learner not in LEARNERS:
-                raise InputError(f"{path} line {line}: learner {learner!r} is not one of {', '.join(LEARNERS)}")
+            if learner not in learners:
+                raise InputError(f"{path} line {line}: learner {learner!r} is not one of {', '.join(learners)} "
+                                 "(manifest.json)")
             if not run_text.isdigit():
                 raise InputError(f"{path} line {line}: run {run_text!r} is not a non-negative integer")
             run = int(run_text)
             if run >= runs:
                 raise InputError(f"{path} line {line}: run {run} out of range: manifest.json says "
                                  f"{runs} runs (0..{runs - 1})")
-            key = _order_key(arm, shape, learner) + (run,)
+            key = _order_key(arm, shape, learner, learners) + (run,)
             if previous is not None and key <= previous:
                 raise InputError(f"{path} line {line}: rows out of order or duplicated at "
                                  f"{arm},{shape},{learner},{run} (sort by arm, shape, learner "
-                                 f"{'|'.join(LEARNERS)}, run)")
+                                 f"{'|'.join(learners)}, run)")
             previous = key
             entry = data.setdefault((arm, shape), {}).setdefault(
                 learner, {"mean": {w: [] for w in WINDOWS}, "sd": {w: [] for w in WINDOWS}, "runs": []})
@@ -566,10 +625,10 @@ def load_runs(path, runs):
     if not data:
         raise InputError(f"{path} line 2: no data rows")
     for (arm, shape), by_learner in data.items():
-        for learner in LEARNERS:
+        for learner in learners:
             if learner not in by_learner:
                 raise InputError(f"{path}: data set {arm},{shape} has no rows for learner {learner} "
-                                 f"(expected {runs} runs of each of {', '.join(LEARNERS)})")
+                                 f"(expected {runs} runs of each of {', '.join(learners)})")
             got = by_learner[learner]["runs"]
             if got != list(range(runs)):
                 missing = sorted(set(range(runs)) - set(got))
@@ -582,8 +641,9 @@ def load_runs(path, runs):
     return dict(sorted(data.items(), key=lambda kv: _order_key(*kv[0])))
 
 
-def load_curves(path, trials, datasets):
+def load_curves(path, trials, datasets, learners=LEARNERS):
     """Returns {(arm, shape): {"raw": {learner: array[T]}, "ma100": {learner: array[T]}}}."""
+    header_expected = curves_header(learners)
     try:
         f = open(path, newline="", encoding="utf-8")
     except FileNotFoundError:
@@ -592,12 +652,12 @@ def load_curves(path, trials, datasets):
     with f:
         reader = csv.reader(f)
         header = next(reader, None)
-        _check_header(path, header, CURVES_HEADER)
+        _check_header(path, header, header_expected)
         current = None
         for row in reader:
             line = reader.line_num
-            if len(row) != len(CURVES_HEADER):
-                raise InputError(f"{path} line {line}: {len(row)} fields, expected {len(CURVES_HEADER)}")
+            if len(row) != len(header_expected):
+                raise InputError(f"{path} line {line}: {len(row)} fields, expected {len(header_expected)}")
             arm, shape, trial_text = row[:3]
             if arm not in ARMS:
                 raise InputError(f"{path} line {line}: arm {arm!r} is not one of {', '.join(ARMS)}")
@@ -622,8 +682,8 @@ def load_curves(path, trials, datasets):
             if expected_trial >= trials:
                 raise InputError(f"{path} line {line}: data set {arm},{shape} has more than {trials} trials "
                                  "(manifest.json)")
-            block["rows"].append([_number(path, line, CURVES_HEADER[c], row[c], 0.0, 1.0)
-                                  for c in range(3, len(CURVES_HEADER))])
+            block["rows"].append([_number(path, line, header_expected[c], row[c], 0.0, 1.0)
+                                  for c in range(3, len(header_expected))])
         if current is None:
             raise InputError(f"{path} line 2: no data rows")
         _close_curve_block(path, reader.line_num + 1, current, blocks[current], trials)
@@ -636,11 +696,11 @@ def load_curves(path, trials, datasets):
                          + (f"; missing {' '.join(missing)}" if missing else "")
                          + (f"; not in runs.csv {' '.join(extra)}" if extra else ""))
     out = {}
-    n = len(LEARNERS)
+    n = len(learners)
     for key, block in blocks.items():
         m = np.array(block["rows"])
-        out[key] = {"raw": {l: m[:, i] for i, l in enumerate(LEARNERS)},
-                    "ma100": {l: m[:, n + i] for i, l in enumerate(LEARNERS)},
+        out[key] = {"raw": {l: m[:, i] for i, l in enumerate(learners)},
+                    "ma100": {l: m[:, n + i] for i, l in enumerate(learners)},
                     "first_line": block["first_line"]}
     return out
 
@@ -663,7 +723,7 @@ def check_curves(curves_path, curves, runs_data, trials):
     """Cross-checks; returns the largest discrepancies found (raises on a failed check)."""
     worst_ma, worst_win = 0.0, 0.0
     for key, c in curves.items():
-        for learner in LEARNERS:
+        for learner in c["raw"]:
             ma = trailing_mean(c["raw"][learner])
             dev = np.abs(ma - c["ma100"][learner])
             t = int(np.argmax(dev))
@@ -694,7 +754,7 @@ def run_curves_header(trials):
     return RUN_CURVES_FIXED + [f"t{lo}" for lo, _ in run_curve_bins(trials)]
 
 
-def load_run_curves(path, runs, trials, datasets):
+def load_run_curves(path, runs, trials, datasets, learners=LEARNERS):
     """Returns {(arm, shape): {"curves": {learner: array[R, bins]}, "first_line": line}}.
 
     Rows must be exactly the data sets of runs.csv in its order, each with every learner in the
@@ -707,7 +767,7 @@ def load_run_curves(path, runs, trials, datasets):
                          "--only-stats)")
     header_expected = run_curves_header(trials)
     bins = len(header_expected) - len(RUN_CURVES_FIXED)
-    expected = [(arm, shape, l, k) for arm, shape in datasets for l in LEARNERS for k in range(runs)]
+    expected = [(arm, shape, l, k) for arm, shape in datasets for l in learners for k in range(runs)]
     values, lines = [], []
     with f:
         reader = csv.reader(f)
@@ -723,13 +783,13 @@ def load_run_curves(path, runs, trials, datasets):
             line = reader.line_num
             if i >= len(expected):
                 raise InputError(f"{path} line {line}: more rows than the {len(expected)} expected "
-                                 f"({len(datasets)} data set(s) x {len(LEARNERS)} learners x {runs} runs)")
+                                 f"({len(datasets)} data set(s) x {len(learners)} learners x {runs} runs)")
             if len(row) != len(header_expected):
                 raise InputError(f"{path} line {line}: {len(row)} fields, expected {len(header_expected)}")
             arm, shape, learner, run = expected[i]
             if row[:4] != [arm, shape, learner, str(run)]:
                 raise InputError(f"{path} line {line}: {','.join(row[:4])}, expected {arm},{shape},{learner},{run} "
-                                 f"(the data sets of runs.csv in its order, learners {'|'.join(LEARNERS)}, "
+                                 f"(the data sets of runs.csv in its order, learners {'|'.join(learners)}, "
                                  f"runs 0..{runs - 1})")
             values.append(row[4:])
             lines.append(line)
@@ -749,10 +809,10 @@ def load_run_curves(path, runs, trials, datasets):
         i, c = (int(v[0]) for v in np.nonzero(bad))
         _number(path, lines[i], header_expected[4 + c], values[i][c], 0.0, 1.0)  # raises, naming line and column
     out = {}
-    per_dataset = len(LEARNERS) * runs
+    per_dataset = len(learners) * runs
     for d_index, key in enumerate(datasets):
-        block = m[d_index * per_dataset:(d_index + 1) * per_dataset].reshape(len(LEARNERS), runs, bins)
-        out[key] = {"curves": {l: block[i] for i, l in enumerate(LEARNERS)},
+        block = m[d_index * per_dataset:(d_index + 1) * per_dataset].reshape(len(learners), runs, bins)
+        out[key] = {"curves": {l: block[i] for i, l in enumerate(learners)},
                     "first_line": lines[d_index * per_dataset]}
     return out
 
@@ -764,8 +824,8 @@ def check_run_curves(path, run_curves, runs_data, curves, trials):
     width = np.array([hi - lo for lo, hi in bounds], dtype=float)
     worst_run, worst_bin = 0.0, 0.0
     for key, block in run_curves.items():
-        runs = len(runs_data[key][LEARNERS[0]]["mean"]["entire"])
-        for l_index, learner in enumerate(LEARNERS):
+        runs = len(next(iter(runs_data[key].values()))["mean"]["entire"])
+        for l_index, learner in enumerate(block["curves"]):
             c = block["curves"][learner]
             dev = np.abs(c @ width / trials - runs_data[key][learner]["mean"]["entire"])
             k = int(np.argmax(dev))
@@ -798,7 +858,7 @@ def table1(runs_data):
     out = {}
     for key, d in runs_data.items():
         out[key] = {}
-        for l in LEARNERS:
+        for l in d:
             out[key][l] = {}
             for w in WINDOWS:
                 means, sds = d[l]["mean"][w], d[l]["sd"][w]
@@ -830,19 +890,25 @@ def load_paper_table1(path=PAPER_TABLE1):
     return out
 
 
+def present_pairs(learners, pairs=H1_PAIRS):
+    """The pairs of `pairs` whose two learners are both among `learners`."""
+    return tuple((a, b) for a, b in pairs if a in learners and b in learners)
+
+
 def analyse(runs_data):
     """All tests and verdicts, per data set."""
     results = {}
     for key, d in runs_data.items():
-        r = {"ttests": {}, "quade": {}, "posthoc": {}, "h1": {}, "h2": {}}
-        for a, b in H1_PAIRS:
+        r = {"ttests": {}, "quade": {}, "posthoc": {}, "h1": {}, "h2": {}, "pairs": present_pairs(d),
+             "quade_tested": all(l in d for l in QUADE_LEARNERS)}
+        for a, b in r["pairs"]:
             for w in WINDOWS:
                 res = paired_t(d[a]["mean"][w], d[b]["mean"][w])
                 res["verdict"] = directional_verdict(res)
                 r["ttests"][(a, b, w)] = res
             r["h1"][(a, b)] = combine_all(r["ttests"][(a, b, w)]["verdict"] for w in H1_WINDOWS)
-        r["h1"]["all"] = combine_all(r["h1"][pair] for pair in H1_PAIRS)
-        for w in WINDOWS:
+        r["h1"]["all"] = combine_all(r["h1"][pair] for pair in r["pairs"]) if r["pairs"] else "not tested"
+        for w in WINDOWS if r["quade_tested"] else ():
             x = np.column_stack([d[l]["mean"][w] for l in QUADE_LEARNERS])
             q = quade_test(x)
             r["quade"][w] = q
@@ -861,8 +927,8 @@ def analyse_anova(run_curves):
     for key, block in run_curves.items():
         c = block["curves"]
         if signs is None:
-            signs = anova_relabelings(c[LEARNERS[0]].shape[0])
-        out[key] = {(a, b): randomized_anova(c[a], c[b], *signs) for a, b in ANOVA_PAIRS}
+            signs = anova_relabelings(next(iter(c.values())).shape[0])
+        out[key] = {(a, b): randomized_anova(c[a], c[b], *signs) for a, b in present_pairs(c, ANOVA_PAIRS)}
     return out
 
 
@@ -885,6 +951,11 @@ def anova_lines(anova, trials):
             "of run_curves.csv.")
         return L
     first = next(iter(anova.values()))
+    if not first:
+        add("Not computed: none of the pairs the paper compares (" +
+            ", ".join(f"{learner_name(a)} vs {learner_name(b)}" for a, b in ANOVA_PAIRS) +
+            ") has both its learners in this folder.")
+        return L
     r0 = next(iter(first.values()))
     n, m, N = r0["n"], r0["m"], r0["permutations"]
     if r0["exact"]:
@@ -914,7 +985,7 @@ def anova_lines(anova, trials):
     notes, both, total, missed = [], 0, 0, []
     for key, by_pair in anova.items():
         for (a, b), r in by_pair.items():
-            pair = f"{LEARNER_NAMES[a]} vs {LEARNER_NAMES[b]}"
+            pair = f"{learner_name(a)} vs {learner_name(b)}"
             if r["p_main"] != r["p_main"] or r["p_inter"] != r["p_inter"]:
                 verdict = "n/a"
             else:
@@ -997,7 +1068,7 @@ def write_table1(path, manifest, t1, paper):
         out.append("| learner |" + "".join(f" {WINDOW_NAMES[w]} r | sd | between | paper r | paper sd |"
                                            for w in WINDOWS))
         out.append("|---|" + "---:|---:|---:|---:|---:|" * len(WINDOWS))
-        for l in LEARNERS:
+        for l in by_learner:
             line = f"| {l} |"
             for w in WINDOWS:
                 r, sd, between = by_learner[l][w]
@@ -1048,13 +1119,25 @@ def write_stats(path, manifest, runs_data, t1, results, curve_check, runs, anova
         "the entire run and on the last 1k of the run). H2: SSRL > SURL > SNRL in the long run (Quade "
         "p < 0.001 and post-hoc SSRL > SURL and SURL > SNRL significant; judged on the last 1k of the run, "
         "the entire run shown beside it).")
-    add("")
-    add("| data set | " + " | ".join(f"H1 {LEARNER_NAMES[a]} > {short_name(b)}" for a, b in H1_PAIRS) +
-        " | H1 | H2 last 1k of run | H2 entire run |")
-    add("|---|---|---|---|---|---|---|")
-    for key, r in results.items():
-        add(f"| {dataset_name(*key)} | " + " | ".join(r["h1"][p] for p in H1_PAIRS) +
-            f" | {r['h1']['all']} | {r['h2']['post'][0]} | {r['h2']['entire'][0]} |")
+    first = next(iter(results.values()))
+    pairs, quade = first["pairs"], first["quade_tested"]
+    learners = tuple(next(iter(runs_data.values())))
+    if pairs != H1_PAIRS or not quade:
+        add("")
+        add(f"This folder's learners are {', '.join(learner_name(l) for l in learners)}: "
+            + ("H1 is tested for " + ", ".join(f"{learner_name(a)} vs {learner_name(b)}" for a, b in pairs)
+               if pairs else "H1 is not tested (it needs an S*RL learner with its REINFORCE counterpart)")
+            + "; " + ("H2 is tested." if quade else "H2 is not tested (it needs SSRL, SURL and SNRL)."))
+    if pairs or quade:
+        add("")
+        columns = [f"H1 {learner_name(a)} > {short_name(b)}" for a, b in pairs] + (["H1"] if pairs else []) + \
+            (["H2 last 1k of run", "H2 entire run"] if quade else [])
+        add("| data set | " + " | ".join(columns) + " |")
+        add("|---|" + "---|" * len(columns))
+        for key, r in results.items():
+            cells = [r["h1"][p] for p in pairs] + ([r["h1"]["all"]] if pairs else []) + \
+                ([r["h2"]["post"][0], r["h2"]["entire"][0]] if quade else [])
+            add(f"| {dataset_name(*key)} | " + " | ".join(cells) + " |")
 
     for key, r in results.items():
         d = runs_data[key]
@@ -1066,74 +1149,85 @@ def write_stats(path, manifest, runs_data, t1, results, curve_check, runs, anova
         add("")
         add("| learner | " + " | ".join(f"{WINDOW_NAMES[w]} mean | sd across runs | mean sd" for w in WINDOWS) + " |")
         add("|---|" + "---:|---:|---:|" * len(WINDOWS))
-        for l in LEARNERS:
+        for l in d:
             cells = []
             for w in WINDOWS:
                 mean, mean_sd, between = t1[key][l][w]
                 cells += [pct(mean), fmt_num(100.0 * between, 2), pct(mean_sd)]
-            add(f"| {LEARNER_NAMES[l]} | " + " | ".join(cells) + " |")
+            add(f"| {learner_name(l)} | " + " | ".join(cells) + " |")
 
-        add("")
-        add("### Paired t-tests, S*RL vs REINFORCE SUN")
-        add("")
-        add("| pair | window | S*RL mean | REINFORCE mean | mean difference | t | d.f. | p | result |")
-        add("|---|---|---:|---:|---:|---:|---:|---:|---|")
-        notes = []
-        for a, b in H1_PAIRS:
-            for w in WINDOWS:
-                res = r["ttests"][(a, b, w)]
-                judged = "" if w in H1_WINDOWS else " (not judged)"
-                add(f"| {LEARNER_NAMES[a]} vs {LEARNER_NAMES[b]} | {WINDOW_NAMES[w]} | "
-                    f"{pct(d[a]['mean'][w].mean())} | {pct(d[b]['mean'][w].mean())} | "
-                    f"{100.0 * res['mean_diff']:+.2f} | {fmt_num(res['t'])} | {res['df']} | {fmt_p(res['p'])} | "
-                    f"{res['verdict']}{judged} |")
-                if res["note"]:
-                    notes.append(f"{LEARNER_NAMES[a]} vs {LEARNER_NAMES[b]}, {WINDOW_NAMES[w]}: {res['note']}")
-        for n in notes:
-            add("")
-            add(f"Note: {n}.")
-        add("")
-        add("H1 per pair (entire run and last 1k of run): " +
-            "; ".join(f"{LEARNER_NAMES[a]} > {LEARNER_NAMES[b]}: **{r['h1'][(a, b)]}**" for a, b in H1_PAIRS) +
-            f". H1 for {dataset_name(*key)}: **{r['h1']['all']}**.")
-
-        add("")
-        add("### Quade test, SSRL vs SURL vs SNRL")
-        add("")
-        add("| window | SSRL mean | SURL mean | SNRL mean | S (SSRL, SURL, SNRL) | F | d.f. | p |")
-        add("|---|---:|---:|---:|---|---:|---|---:|")
-        notes = []
-        for w in WINDOWS:
-            q = r["quade"][w]
-            S = ", ".join(fmt_num(float(s), 1) for s in q["S"])
-            add(f"| {WINDOW_NAMES[w]} | " + " | ".join(pct(d[l]["mean"][w].mean()) for l in QUADE_LEARNERS) +
-                f" | {S} | {fmt_num(q['F'])} | ({q['df1']}, {q['df2']}) | {fmt_p(q['p'])} |")
-            if q["note"]:
-                notes.append(f"{WINDOW_NAMES[w]}: {q['note']}")
-        for n in notes:
-            add("")
-            add(f"Note: {n}.")
-        add("")
-        add("Post-hoc comparisons (Conover, t-based):")
-        add("")
-        add("| window | pair | S_i - S_j | t | d.f. | p | significant (p < 0.001) |")
-        add("|---|---|---:|---:|---:|---:|---|")
-        for w in WINDOWS:
-            q = r["quade"][w]
-            for (i, j) in H2_ORDERED:
-                ph = r["posthoc"][w][(i, j)]
-                sig = "n/a" if ph["p"] != ph["p"] else ("yes" if ph["p"] < ALPHA else "no")
-                diff = float(q["S"][i] - q["S"][j]) if q["b"] >= 2 else float("nan")
-                add(f"| {WINDOW_NAMES[w]} | {LEARNER_NAMES[QUADE_LEARNERS[i]]} vs "
-                    f"{LEARNER_NAMES[QUADE_LEARNERS[j]]} | {fmt_num(diff, 1)} | {fmt_num(ph['t'])} | {ph['df']} | "
-                    f"{fmt_p(ph['p'])} | {sig} |")
-        add("")
-        add("H2 (SSRL > SURL > SNRL): " +
-            "; ".join(f"{WINDOW_NAMES[w]}: **{r['h2'][w][0]}** ({r['h2'][w][1]})" for w in ("post", "entire")) +
-            f"; for information, {WINDOW_NAMES['pre']}: {r['h2']['pre'][0]} ({r['h2']['pre'][1]}).")
+        if r["pairs"]:
+            _ttest_lines(add, key, d, r)
+        if r["quade_tested"]:
+            _quade_lines(add, d, r)
     L += anova_lines(anova, T)
     add("")
     _atomic_write(path, "\n".join(L))
+
+
+def _ttest_lines(add, key, d, r):
+    """stats.md: a data set's paired t-tests of the H1 pairs it has."""
+    add("")
+    add("### Paired t-tests, S*RL vs REINFORCE SUN")
+    add("")
+    add("| pair | window | S*RL mean | REINFORCE mean | mean difference | t | d.f. | p | result |")
+    add("|---|---|---:|---:|---:|---:|---:|---:|---|")
+    notes = []
+    for a, b in r["pairs"]:
+        for w in WINDOWS:
+            res = r["ttests"][(a, b, w)]
+            judged = "" if w in H1_WINDOWS else " (not judged)"
+            add(f"| {learner_name(a)} vs {learner_name(b)} | {WINDOW_NAMES[w]} | "
+                f"{pct(d[a]['mean'][w].mean())} | {pct(d[b]['mean'][w].mean())} | "
+                f"{100.0 * res['mean_diff']:+.2f} | {fmt_num(res['t'])} | {res['df']} | {fmt_p(res['p'])} | "
+                f"{res['verdict']}{judged} |")
+            if res["note"]:
+                notes.append(f"{learner_name(a)} vs {learner_name(b)}, {WINDOW_NAMES[w]}: {res['note']}")
+    for n in notes:
+        add("")
+        add(f"Note: {n}.")
+    add("")
+    add("H1 per pair (entire run and last 1k of run): " +
+        "; ".join(f"{learner_name(a)} > {learner_name(b)}: **{r['h1'][(a, b)]}**" for a, b in r["pairs"]) +
+        f". H1 for {dataset_name(*key)}: **{r['h1']['all']}**.")
+
+
+def _quade_lines(add, d, r):
+    """stats.md: a data set's Quade test and post-hoc comparisons of SSRL, SURL and SNRL."""
+    add("")
+    add("### Quade test, SSRL vs SURL vs SNRL")
+    add("")
+    add("| window | SSRL mean | SURL mean | SNRL mean | S (SSRL, SURL, SNRL) | F | d.f. | p |")
+    add("|---|---:|---:|---:|---|---:|---|---:|")
+    notes = []
+    for w in WINDOWS:
+        q = r["quade"][w]
+        S = ", ".join(fmt_num(float(s), 1) for s in q["S"])
+        add(f"| {WINDOW_NAMES[w]} | " + " | ".join(pct(d[l]["mean"][w].mean()) for l in QUADE_LEARNERS) +
+            f" | {S} | {fmt_num(q['F'])} | ({q['df1']}, {q['df2']}) | {fmt_p(q['p'])} |")
+        if q["note"]:
+            notes.append(f"{WINDOW_NAMES[w]}: {q['note']}")
+    for n in notes:
+        add("")
+        add(f"Note: {n}.")
+    add("")
+    add("Post-hoc comparisons (Conover, t-based):")
+    add("")
+    add("| window | pair | S_i - S_j | t | d.f. | p | significant (p < 0.001) |")
+    add("|---|---|---:|---:|---:|---:|---|")
+    for w in WINDOWS:
+        q = r["quade"][w]
+        for (i, j) in H2_ORDERED:
+            ph = r["posthoc"][w][(i, j)]
+            sig = "n/a" if ph["p"] != ph["p"] else ("yes" if ph["p"] < ALPHA else "no")
+            diff = float(q["S"][i] - q["S"][j]) if q["b"] >= 2 else float("nan")
+            add(f"| {WINDOW_NAMES[w]} | {learner_name(QUADE_LEARNERS[i])} vs "
+                f"{learner_name(QUADE_LEARNERS[j])} | {fmt_num(diff, 1)} | {fmt_num(ph['t'])} | {ph['df']} | "
+                f"{fmt_p(ph['p'])} | {sig} |")
+    add("")
+    add("H2 (SSRL > SURL > SNRL): " +
+        "; ".join(f"{WINDOW_NAMES[w]}: **{r['h2'][w][0]}** ({r['h2'][w][1]})" for w in ("post", "entire")) +
+        f"; for information, {WINDOW_NAMES['pre']}: {r['h2']['pre'][0]} ({r['h2']['pre'][1]}).")
 
 
 def _save(fig, path):
@@ -1146,8 +1240,10 @@ def figure1(path, key, curve, runs, trials):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(8, 5))
     x = np.arange(trials)
-    for l in FIGURE1_ORDER:
-        ax.plot(x, curve["ma100"][l], color=COLOURS[l], lw=1.1, label=LEARNER_NAMES[l])
+    learners = tuple(curve["ma100"])
+    colour = colours(learners)
+    for l in figure1_order(learners):
+        ax.plot(x, curve["ma100"][l], color=colour[l], lw=1.1, label=learner_name(l))
     ax.axvline(trials // 2, color="0.35", ls="--", lw=1.0, label=f"change (trial {trials // 2})")
     ax.set_xlim(0, trials - 1)
     ax.set_xlabel("trial")
@@ -1165,16 +1261,16 @@ def figure1(path, key, curve, runs, trials):
 def figure2(path, key, d, runs):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(8, 5))
-    data, positions, colours, labels = [], [], [], []
+    data, positions, colours_, labels = [], [], [], []
     for w_index, w in enumerate(WINDOWS):
         for l_index, l in enumerate(("ssrl", "reinforce-s")):
             data.append(d[l]["mean"][w])
             positions.append(3 * w_index + l_index + 1)
-            colours.append(COLOURS[l])
+            colours_.append(COLOURS[l])
             labels.append(short_name(l))
     bp = ax.boxplot(data, positions=positions, widths=0.7, patch_artist=True, showfliers=True,
                     medianprops={"color": "black"}, flierprops={"marker": "o", "markersize": 4})
-    for patch, median, c, l in zip(bp["boxes"], bp["medians"], colours, labels):
+    for patch, median, c, l in zip(bp["boxes"], bp["medians"], colours_, labels):
         patch.set_facecolor(c)
         median.set_color("white" if l == "SSRL" else "black")  # visible on the dark box too
         median.set_linewidth(1.6)
@@ -1211,16 +1307,16 @@ def main(argv=None):
         if not os.path.isdir(folder):
             raise InputError(f"{folder}: not a folder")
         manifest = load_manifest(os.path.join(folder, "manifest.json"))
-        runs, trials = manifest["runs"], manifest["trials"]
-        runs_data = load_runs(os.path.join(folder, "runs.csv"), runs)
+        runs, trials, learners = manifest["runs"], manifest["trials"], manifest["learners"]
+        runs_data = load_runs(os.path.join(folder, "runs.csv"), runs, learners)
         curves, curve_check = None, None
         run_curves, run_curve_check = None, None
         if not args.only_stats:
             curves_path = os.path.join(folder, "curves.csv")
-            curves = load_curves(curves_path, trials, runs_data.keys())
+            curves = load_curves(curves_path, trials, runs_data.keys(), learners)
             curve_check = check_curves(curves_path, curves, runs_data, trials)
             run_curves_path = os.path.join(folder, "run_curves.csv")
-            run_curves = load_run_curves(run_curves_path, runs, trials, list(runs_data.keys()))
+            run_curves = load_run_curves(run_curves_path, runs, trials, list(runs_data.keys()), learners)
             run_curve_check = check_run_curves(run_curves_path, run_curves, runs_data, curves, trials)
     except InputError as e:
         print(f"report.py: error: {e}", file=sys.stderr)
@@ -1244,9 +1340,11 @@ def main(argv=None):
         for key in runs_data:
             p1 = os.path.join(folder, f"figure1-{key[0]}-{key[1]}.png")
             figure1(p1, key, curves[key], runs, trials)
-            p2 = os.path.join(folder, f"figure2-{key[0]}-{key[1]}.png")
-            figure2(p2, key, runs_data[key], runs)
-            written += [p1, p2]
+            written.append(p1)
+            if "ssrl" in learners and "reinforce-s" in learners:  # Figure 2 is SSRL vs REINFORCE S
+                p2 = os.path.join(folder, f"figure2-{key[0]}-{key[1]}.png")
+                figure2(p2, key, runs_data[key], runs)
+                written.append(p2)
     for p in written:
         print(f"report.py: wrote {p}")
     return 0

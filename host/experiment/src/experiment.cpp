@@ -7,7 +7,10 @@
 #include "run_learners.hpp"
 #include "srl_source_hash.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <sstream>
+#include <system_error>
 
 namespace srl::host {
 
@@ -19,11 +22,21 @@ std::array<DataSetId, dataset_count> all_datasets() noexcept {
     return all;
 }
 
+std::vector<std::string> learner_labels(const ExperimentConfig& config) {
+    std::vector<std::string> labels;
+    for (const LearnerChoice& l : config.learners) labels.push_back(l.label);
+    return labels;
+}
+
 std::uint64_t config_hash(const ExperimentConfig& config) {
     std::ostringstream key;
     key << "srl-replicate/1|srl " << srl::version::string << "|trials " << config.trials << "|seed " << config.seed
         << "|scalar " << config.scalar << "|source " << SRL_SOURCE_HASH << "|learners";
-    for (const LearnerInfo& l : learners) key << ' ' << l.slug;
+    // a hybrid with the switch trial it runs with (the paper's six: their slugs, as before)
+    for (const LearnerChoice& l : config.learners) {
+        key << ' ' << l.label;
+        if (host_learner(l.id).hybrid()) key << '@' << l.switch_at;
+    }
     std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64
     for (const char c : key.str()) {
         h ^= static_cast<unsigned char>(c);
@@ -62,15 +75,36 @@ std::vector<TaskId> shard_slice(const std::vector<TaskId>& all, std::size_t shar
 namespace {
 
 // ------------------------------------------------------------ the scalars of scalars.def
-using RunScalar = bool (*)(const Dataset&, std::uint64_t, TaskResult&, std::string*);
 struct ScalarEntry {
     const char* name;
-    RunScalar run;
+    std::array<LearnerRun, learner_count> paper;     // indexed as srl::learners
+    std::array<LearnerRun, extra_learner_count> extra;  // indexed as extra_learners; null where not built
 };
-constexpr ScalarEntry scalars[] = {
-#define SRL_SCALAR(name, type) {#name, detail::run_scalar<type>},
+
+std::vector<ScalarEntry> make_scalars() {
+    std::vector<ScalarEntry> all = {
+#define SRL_SCALAR(name, type) {#name, detail::paper_runners<type>(), {}},
 #include <srl/host/scalars.def>
-};
+    };
+    struct Extra {
+        const char* name;
+        std::array<LearnerRun, extra_learner_count> runners;
+    };
+    const Extra extras[] = {
+#define SRL_EXTRA_SCALAR(name, type) {#name, detail::extra_runners<type>()},
+        SRL_EXTRA_SCALARS
+#undef SRL_EXTRA_SCALAR
+    };
+    for (const Extra& e : extras)
+        for (ScalarEntry& s : all)
+            if (std::string_view(s.name) == e.name) s.extra = e.runners;
+    return all;
+}
+
+const std::vector<ScalarEntry>& scalars() {
+    static const std::vector<ScalarEntry> all = make_scalars();
+    return all;
+}
 
 constexpr bool same_text(const char* a, const char* b) noexcept {
     while (*a != '\0' && *a == *b) ++a, ++b;
@@ -83,16 +117,162 @@ constexpr bool same_text(const char* a, const char* b) noexcept {
 #include <srl/host/scalars.def>
 
 const ScalarEntry* find_scalar(std::string_view name) noexcept {
-    for (const ScalarEntry& s : scalars)
+    for (const ScalarEntry& s : scalars())
         if (name == s.name) return &s;
     return nullptr;
 }
 
+// The runner of learner `id` in scalar s, or null where it is not built.
+LearnerRun runner(const ScalarEntry& s, std::size_t id) noexcept {
+    const std::size_t as = host_learner(id).same_as;
+    return as < learner_count ? s.paper[as] : s.extra[as - learner_count];
+}
+
+// ------------------------------------------------------------ the learners
+constexpr bool unique_slugs() noexcept {
+    for (std::size_t i = 0; i < host_learner_count; ++i)
+        for (std::size_t j = 0; j < i; ++j) {
+            const char* a = i < learner_count ? learners[i].slug : extra_learners[i - learner_count].slug;
+            const char* b = j < learner_count ? learners[j].slug : extra_learners[j - learner_count].slug;
+            if (same_text(a, b)) return false;
+        }
+    return true;
+}
+static_assert(unique_slugs(), "learners.def and extra_learners.def: every slug once");
+constexpr std::size_t corner_count() noexcept {
+    std::size_t n = 0;
+    for (const ExtraLearner& e : extra_learners) n += paper_learner_of(e.rule, e.noise) < learner_count ? 1U : 0U;
+    return n;
+}
+static_assert(corner_count() == learner_count, "extra_learners.def: each of the paper's six is one variant");
+
 }  // namespace
+
+HostLearner host_learner(std::size_t id) noexcept {
+    if (id < learner_count) {
+        const LearnerInfo& l = learners[id];
+        return {l.slug, l.name, l.rule, l.noise, true, id};
+    }
+    const ExtraLearner& e = extra_learners[id - learner_count];
+    const std::size_t paper = paper_learner_of(e.rule, e.noise);
+    return {e.slug, e.name, e.rule, e.noise, false, paper < learner_count ? paper : id};
+}
+
+std::optional<std::size_t> find_host_learner(std::string_view slug) noexcept {
+    for (std::size_t id = 0; id < host_learner_count; ++id)
+        if (slug == host_learner(id).slug) return id;
+    return std::nullopt;
+}
+
+std::vector<std::string> learner_scalars(std::size_t id) {
+    std::vector<std::string> names;
+    for (const ScalarEntry& s : scalars())
+        if (runner(s, id) != nullptr) names.emplace_back(s.name);
+    return names;
+}
+
+std::string learner_slugs() {
+    std::string all;
+    for (std::size_t id = 0; id < host_learner_count; ++id) all += (id ? ", " : "") + std::string(host_learner(id).slug);
+    return all;
+}
+
+std::string extra_learner_scalars() {
+    std::string names;
+    for (const ScalarEntry& s : scalars()) {
+        bool built = false;
+        for (const LearnerRun r : s.extra) built = built || r != nullptr;
+        if (built) names += (names.empty() ? "" : ", ") + std::string(s.name);
+    }
+    return names;
+}
+
+std::vector<LearnerChoice> paper_learners() {
+    std::vector<LearnerChoice> six;
+    for (std::size_t id = 0; id < learner_count; ++id) six.push_back({id, 0, learners[id].slug});
+    return six;
+}
+
+bool is_paper_set(const std::vector<LearnerChoice>& chosen) noexcept {
+    if (chosen.size() != learner_count) return false;
+    for (std::size_t id = 0; id < learner_count; ++id)
+        if (chosen[id].id != id || chosen[id].label != learners[id].slug) return false;
+    return true;
+}
+
+std::string learner_list(const std::vector<LearnerChoice>& chosen) {
+    std::string list;
+    for (const LearnerChoice& l : chosen) list += (list.empty() ? "" : ",") + l.label;
+    return list;
+}
+
+bool parse_learners(std::string_view list, std::uint64_t switch_at, std::string_view scalar,
+                    std::vector<LearnerChoice>& out, std::string& error) {
+    out.clear();
+    const std::string valid = "; the learners: " + learner_slugs() + " (a hybrid also as <slug>@<switch trial>)";
+    std::size_t from = 0;
+    while (true) {
+        const std::size_t comma = list.find(',', from);
+        const std::string_view item = list.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from);
+        const std::string text(item);
+        const std::size_t at = item.find('@');
+        const std::string_view slug = item.substr(0, at);
+        if (item.empty()) {
+            error = "--learners '" + std::string(list) + "': an empty name (names are separated by single commas)" + valid;
+            return false;
+        }
+        const std::optional<std::size_t> id = find_host_learner(slug);
+        if (!id) {
+            error = "--learners: unknown learner '" + std::string(slug) + "'" + valid;
+            return false;
+        }
+        const HostLearner l = host_learner(*id);
+        LearnerChoice choice{*id, l.hybrid() ? switch_at : 0, text};
+        if (at != std::string_view::npos) {
+            const std::string_view number = item.substr(at + 1);
+            std::uint64_t n = 0;
+            bool digits = !number.empty() && number.find_first_not_of("0123456789") == std::string_view::npos;
+            if (digits) {
+                const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), n);
+                digits = ec == std::errc{} && end == number.data() + number.size();
+            }
+            if (!l.hybrid()) {
+                error = "--learners: '" + text + "': only a hybrid schedule (hybrid-u2s, hybrid-n2s, reinforce-u2s, "
+                        "reinforce-n2s) takes @<switch trial>";
+                return false;
+            }
+            if (!digits) {
+                error = "--learners: '" + text + "': the switch trial after '@' must be a whole number (digits only)";
+                return false;
+            }
+            choice.switch_at = n;
+        }
+        bool built = false;
+        for (const std::string& s : learner_scalars(*id)) built = built || s == scalar;
+        if (!built) {
+            std::string where;
+            for (const std::string& s : learner_scalars(*id)) where += (where.empty() ? "" : ", ") + s;
+            error = "--learners: " + std::string(slug) + " is built for --scalar " + where + " only, not " +
+                    std::string(scalar) +
+                    " (the rule variants other than the six corners and the hybrid schedules are compiled for "
+                    "SRL_EXTRA_LEARNER_SCALARS, a CMake option)";
+            return false;
+        }
+        for (const LearnerChoice& c : out)
+            if (c.label == choice.label) {
+                error = "--learners: '" + text + "' is named twice";
+                return false;
+            }
+        out.push_back(std::move(choice));
+        if (comma == std::string_view::npos) break;
+        from = comma + 1;
+    }
+    return true;
+}
 
 std::vector<std::string> scalar_names() {
     std::vector<std::string> names;
-    for (const ScalarEntry& s : scalars) names.emplace_back(s.name);
+    for (const ScalarEntry& s : scalars()) names.emplace_back(s.name);
     return names;
 }
 
@@ -103,18 +283,34 @@ std::optional<TaskResult> run_task(const ExperimentConfig& config, DataSetId dat
     TaskResult result;
     result.dataset = dataset;
     result.run = run;
-    const Dataset data = generate(dataset.arm, dataset.shape, config.trials, config.seed, run);
-    // The agents' seed: derived from the data stream of this (data set, run), the same for every learner.
-    SplitMix64 mix(stream_seed(config.seed, dataset.arm, dataset.shape, run) ^ 0x5EEDA6E7C0FFEE01ULL);
-    const std::uint64_t agent_seed = mix.next();
-    std::string why;
     const ScalarEntry* scalar = find_scalar(config.scalar);
     if (scalar == nullptr) {
         if (error) *error = "unknown scalar type '" + config.scalar + "'";
         return std::nullopt;
     }
-    const bool ok = scalar->run(data, agent_seed, result, &why);
-    if (!ok) {
+    const Dataset data = generate(dataset.arm, dataset.shape, config.trials, config.seed, run);
+    // The agents' seed: derived from the data stream of this (data set, run), the same for every learner.
+    SplitMix64 mix(stream_seed(config.seed, dataset.arm, dataset.shape, run) ^ 0x5EEDA6E7C0FFEE01ULL);
+    const std::uint64_t agent_seed = mix.next();
+    std::vector<double> rewards(data.rows());
+    result.learners.resize(config.learners.size());
+    for (std::size_t l = 0; l < config.learners.size(); ++l) {
+        const LearnerChoice& choice = config.learners[l];
+        const LearnerRun run_learner = choice.id < host_learner_count ? runner(*scalar, choice.id) : nullptr;
+        std::string why;
+        if (run_learner == nullptr) {
+            why = "learner " + choice.label + " is not built for scalar " + config.scalar;
+        } else if (run_learner(data, agent_seed, choice.switch_at, rewards, &why)) {
+            LearnerResult& lr = result.learners[l];
+            for (std::size_t w = 0; w < window_count; ++w)
+                lr.windows[w] = detail::window_stats(rewards, window_bounds(static_cast<Window>(w), data.rows()));
+            lr.rewards.resize(rewards.size());
+            for (std::size_t t = 0; t < rewards.size(); ++t)
+                lr.rewards[t] = static_cast<std::uint32_t>(std::lround(rewards[t] * reward_quantum));
+            continue;
+        } else {
+            why = choice.label + ", " + why;
+        }
         if (error)
             *error = std::string(to_string(dataset.arm)) + " " + std::string(to_string(dataset.shape)) + " run " +
                      std::to_string(run) + ": " + why;

@@ -24,14 +24,16 @@ std::vector<const TaskResult*> of_dataset(const std::vector<TaskResult>& results
 
 }  // namespace
 
-bool write_runs_csv(const std::string& path, const std::vector<TaskResult>& results, std::string* error) {
+bool write_runs_csv(const std::string& path, const std::vector<std::string>& learners,
+                    const std::vector<TaskResult>& results, std::string* error) {
+    const std::size_t learner_count = learners.size();
     std::string out = "arm,shape,learner,run,mean_entire,sd_entire,mean_pre,sd_pre,mean_post,sd_post\n";
     for (const DataSetId d : all_datasets()) {
         const auto tasks = of_dataset(results, d);
         for (std::size_t l = 0; l < learner_count; ++l) {
             for (const TaskResult* t : tasks) {
                 out += std::string(to_string(d.arm)) + "," + std::string(to_string(d.shape)) + "," +
-                       learners[l].slug + "," + std::to_string(t->run);
+                       learners[l] + "," + std::to_string(t->run);
                 for (const WindowStats& w : t->learners[l].windows)
                     out += "," + format("%.17g", w.mean) + "," + format("%.17g", w.sd);
                 out += "\n";
@@ -41,13 +43,14 @@ bool write_runs_csv(const std::string& path, const std::vector<TaskResult>& resu
     return write_file_atomic(path, out, error);
 }
 
-bool write_curves_csv(const std::string& path, const std::vector<TaskResult>& results, std::size_t runs,
-                      std::size_t trials, std::string* error) {
+bool write_curves_csv(const std::string& path, const std::vector<std::string>& learners,
+                      const std::vector<TaskResult>& results, std::size_t runs, std::size_t trials, std::string* error) {
+    const std::size_t learner_count = learners.size();
     std::string out = "arm,shape,trial";
-    for (const LearnerInfo& l : learners) out += "," + std::string(l.slug);
-    for (const LearnerInfo& l : learners) out += "," + std::string(l.slug) + "_ma100";
+    for (const std::string& l : learners) out += "," + l;
+    for (const std::string& l : learners) out += "," + l + "_ma100";
     out += "\n";
-    out.reserve(out.size() + dataset_count * trials * 140);
+    out.reserve(out.size() + dataset_count * trials * (20 + learner_count * 22));
     for (const DataSetId d : all_datasets()) {
         const auto tasks = of_dataset(results, d);
         if (tasks.size() != runs) {
@@ -79,8 +82,10 @@ bool write_curves_csv(const std::string& path, const std::vector<TaskResult>& re
     return write_file_atomic(path, out, error);
 }
 
-bool write_run_curves_csv(const std::string& path, const std::vector<TaskResult>& results, std::size_t runs,
-                          std::size_t trials, std::string* error) {
+bool write_run_curves_csv(const std::string& path, const std::vector<std::string>& learners,
+                          const std::vector<TaskResult>& results, std::size_t runs, std::size_t trials,
+                          std::string* error) {
+    const std::size_t learner_count = learners.size();
     const std::size_t bins = (trials + run_curve_bin - 1) / run_curve_bin;
     std::string out = "arm,shape,learner,run";
     for (std::size_t b = 0; b < bins; ++b) out += ",t" + std::to_string(b * run_curve_bin);
@@ -95,7 +100,7 @@ bool write_run_curves_csv(const std::string& path, const std::vector<TaskResult>
         const std::string prefix = std::string(to_string(d.arm)) + "," + std::string(to_string(d.shape)) + ",";
         for (std::size_t l = 0; l < learner_count; ++l) {
             for (const TaskResult* task : tasks) {
-                out += prefix + learners[l].slug + "," + std::to_string(task->run);
+                out += prefix + learners[l] + "," + std::to_string(task->run);
                 const std::vector<std::uint32_t>& r = task->learners[l].rewards;
                 for (std::size_t b = 0; b < bins; ++b) {
                     // exact integer sum over the bin, as for curves.csv

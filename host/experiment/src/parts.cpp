@@ -67,21 +67,21 @@ std::string part_name(DataSetId dataset, std::size_t run) {
            std::to_string(run) + ".part";
 }
 
-std::uint64_t part_size(std::size_t trials) noexcept {
-    return 8 + 8 + 1 + 1 + 4 + 4 + 4 + learner_count * window_count * 16 +
-           static_cast<std::uint64_t>(learner_count) * trials * 4 + 8;
+std::uint64_t part_size(std::size_t trials, std::size_t learners) noexcept {
+    return 8 + 8 + 1 + 1 + 4 + 4 + 4 + static_cast<std::uint64_t>(learners) * window_count * 16 +
+           static_cast<std::uint64_t>(learners) * trials * 4 + 8;
 }
 
 std::string encode_part(std::uint64_t hash, const TaskResult& r) {
     std::string b(magic, sizeof magic);
-    const std::size_t trials = r.learners[0].rewards.size();
-    b.reserve(static_cast<std::size_t>(part_size(trials)));
+    const std::size_t trials = r.learners.empty() ? 0 : r.learners[0].rewards.size();
+    b.reserve(static_cast<std::size_t>(part_size(trials, r.learners.size())));
     put(b, hash, 8);
     put(b, static_cast<std::uint64_t>(r.dataset.arm), 1);
     put(b, static_cast<std::uint64_t>(r.dataset.shape), 1);
     put(b, r.run, 4);
     put(b, trials, 4);
-    put(b, learner_count, 4);
+    put(b, r.learners.size(), 4);
     for (const LearnerResult& l : r.learners)
         for (const WindowStats& w : l.windows) {
             put_f64(b, w.mean);
@@ -103,14 +103,14 @@ bool write_part(const std::string& path, std::uint64_t hash, const TaskResult& r
     return write_file_atomic(path, encode_part(hash, r), error);
 }
 
-PartRead read_part(const std::string& path, std::uint64_t hash, std::size_t trials) {
+PartRead read_part(const std::string& path, std::uint64_t hash, std::size_t trials, std::size_t learner_total) {
     PartRead out;
     auto fail = [&](PartState state, const std::string& why) {
         out.state = state;
         out.error = "'" + path + "': " + why;
         return out;
     };
-    const std::uint64_t expected = part_size(trials);
+    const std::uint64_t expected = part_size(trials, learner_total);
     struct stat st{};
     if (::stat(path.c_str(), &st) != 0) {
         if (errno == ENOENT) return fail(PartState::missing, "missing");
@@ -142,11 +142,12 @@ PartRead read_part(const std::string& path, std::uint64_t hash, std::size_t tria
     if (h != hash)
         return fail(PartState::invalid,
                     "from another configuration (trials, seed, scalar, learners, version or source code differ)");
-    if (n != trials || learners != learner_count || arm >= std::size(all_arms) || shape >= std::size(all_shapes))
+    if (n != trials || learners != learner_total || arm >= std::size(all_arms) || shape >= std::size(all_shapes))
         return fail(PartState::invalid, "header does not match");
     TaskResult r;
     r.dataset = {static_cast<Arm>(arm), static_cast<Shape>(shape)};
     r.run = static_cast<std::size_t>(run);
+    r.learners.resize(learner_total);
     for (LearnerResult& l : r.learners)
         for (WindowStats& w : l.windows) {
             rd.get_f64(w.mean);

@@ -3,7 +3,9 @@
 // One task is one (data set, run): its data is generated once and every learner runs on
 // it, so the learners are compared on identical data and identical initial weights (a
 // paired design). The learners, data sets and scalar types are the registry's:
-// <srl/learners.def>, <srl/host/datasets.def> and <srl/host/scalars.def>.
+// <srl/learners.def> (the paper's six, the default), <srl/host/extra_learners.def> (the rule
+// variants and hybrid schedules, for --learners and the studies), <srl/host/datasets.def>
+// and <srl/host/scalars.def>.
 #pragma once
 
 #include <srl/host/arm.hpp>
@@ -33,14 +35,102 @@ struct DataSetId {
 inline constexpr std::size_t dataset_count = std::size(all_arms) * std::size(all_shapes);
 std::array<DataSetId, dataset_count> all_datasets() noexcept;
 
+// ---- the learners
+/// A learner of extra_learners.def: a rule variant v-<n>-<w><s><g> or a hybrid schedule.
+struct ExtraLearner {
+    const char* slug;  ///< "v-s-1a1", "hybrid-u2s": CSV columns, command-line values
+    const char* name;  ///< tables and figures
+    Rule rule;
+    Noise noise;
+};
+namespace detail {
+/// The Rule of a variant's letters: w y|1, s a|q, g y|1 (docs/ALGORITHM.md, "Variants").
+constexpr Rule variant_rule(char w, char s, char g) noexcept {
+    return static_cast<Rule>((w == 'y' ? 1 : 0) | (s == 'a' ? 2 : 0) | (g == 'y' ? 4 : 0));
+}
+constexpr bool variant_letters(char n, char w, char s, char g) noexcept {
+    return (n == 's' || n == 'u' || n == 'n') && (w == 'y' || w == '1') && (s == 'a' || s == 'q') &&
+           (g == 'y' || g == '1');
+}
+constexpr Noise variant_noise(char n) noexcept {
+    return n == 's' ? Noise::synapse : (n == 'u' ? Noise::unit : Noise::network);
+}
+}  // namespace detail
+
+inline constexpr ExtraLearner extra_learners[] = {
+#define SRL_VARIANT(n, w, s, g)                                                               \
+    {"v-" #n "-" #w #s #g, "v-" #n "-" #w #s #g, detail::variant_rule(#w[0], #s[0], #g[0]), \
+     detail::variant_noise(#n[0])},
+#define SRL_HYBRID(alias, slug, name) \
+    {slug, name, ::srl::alias<float, 1, 1, 1>::rule, ::srl::alias<float, 1, 1, 1>::noise_level},
+#include <srl/host/extra_learners.def>
+};
+inline constexpr std::size_t extra_learner_count = std::size(extra_learners);
+#define SRL_VARIANT(n, w, s, g)                                           \
+    static_assert(detail::variant_letters(#n[0], #w[0], #s[0], #g[0]) && \
+                      sizeof(#n) == 2 && sizeof(#w) == 2 && sizeof(#s) == 2 && sizeof(#g) == 2, \
+                  "extra_learners.def: SRL_VARIANT(" #n ", " #w ", " #s ", " #g "): n is s|u|n, w y|1, s a|q, g y|1");
+#include <srl/host/extra_learners.def>
+
+/// The index in srl::learners of the paper learner with rule r and noise n, or learner_count.
+constexpr std::size_t paper_learner_of(Rule r, Noise n) noexcept {
+    for (std::size_t l = 0; l < learner_count; ++l)
+        if (learners[l].rule == r && learners[l].noise == n) return l;
+    return learner_count;
+}
+
+/// Every learner the host runs, by id: the paper's six in learners.def's order (ids 0..5, the
+/// default set), then extra_learners in its order.
+inline constexpr std::size_t host_learner_count = learner_count + extra_learner_count;
+struct HostLearner {
+    const char* slug;
+    const char* name;
+    Rule rule;
+    Noise noise;
+    bool paper;                // one of the paper's six (learners.def)
+    std::size_t same_as;       // a corner variant: the id of the paper learner it is; else its own id
+    bool hybrid() const noexcept { return noise == Noise::unit_to_synapse || noise == Noise::network_to_synapse; }
+};
+HostLearner host_learner(std::size_t id) noexcept;
+/// The id of the learner with this slug.
+std::optional<std::size_t> find_host_learner(std::string_view slug) noexcept;
+/// The scalar types learner `id` is built for, in scalars.def's order: every scalar for the
+/// paper's six and the corners, SRL_EXTRA_LEARNER_SCALARS (default: double) for the others.
+std::vector<std::string> learner_scalars(std::size_t id);
+/// "ssrl, surl, ..., v-s-yay, ..., hybrid-u2s, ...": every slug, for --help and errors.
+std::string learner_slugs();
+/// "double": the scalars the extra learners that are not corners are built for.
+std::string extra_learner_scalars();
+
+/// One learner of a configuration: a host learner, for a hybrid schedule with its switch
+/// trial, under the name its outputs carry: its slug, or for a hybrid given as slug@N that.
+struct LearnerChoice {
+    std::size_t id = 0;
+    std::uint64_t switch_at = 0;  // hybrids: the switch trial (0: synapse level from the start)
+    std::string label;
+};
+/// The paper's six: the default set.
+std::vector<LearnerChoice> paper_learners();
+bool is_paper_set(const std::vector<LearnerChoice>& learners) noexcept;
+/// A comma-separated list of slugs (a hybrid optionally as slug@N, its own switch trial;
+/// otherwise `switch_at`), each built for `scalar`, none twice. On error, `error` names the
+/// entry and what is wrong with it, listing the valid names.
+bool parse_learners(std::string_view list, std::uint64_t switch_at, std::string_view scalar,
+                    std::vector<LearnerChoice>& out, std::string& error);
+/// The configuration's learners as parse_learners reads them: labels joined by commas.
+std::string learner_list(const std::vector<LearnerChoice>& learners);
+
 /// What is the same for every task of one replication.
 struct ExperimentConfig {
     std::size_t trials = 20000;
     std::uint64_t seed = 1;
     std::string scalar = "double";
+    std::vector<LearnerChoice> learners = paper_learners();
 };
-/// Identifies the content of a task's results: trials, seed, scalar, the learners, the version
-/// and the source hash.
+/// The labels of the configuration's learners, in its order (the outputs' learner names).
+std::vector<std::string> learner_labels(const ExperimentConfig& config);
+/// Identifies the content of a task's results: trials, seed, scalar, the learners (with a
+/// hybrid's switch trial), the version and the source hash.
 std::uint64_t config_hash(const ExperimentConfig& config);
 /// A hash of the source files that decide a task's numbers (the core, the data sets, the
 /// experiment), computed when this library was built: 16 hex digits.
@@ -73,10 +163,15 @@ struct LearnerResult {
 struct TaskResult {
     DataSetId dataset{};
     std::size_t run = 0;
-    std::array<LearnerResult, learner_count> learners{};  // indexed as srl::learners
+    std::vector<LearnerResult> learners;  // in the order of the configuration's learners
 };
 
-/// Runs every learner on run `run` of the data set. On a learner error
+class Dataset;
+/// A learner's trial loop over one data set (internal: run_learners.hpp).
+using LearnerRun = bool (*)(const Dataset& data, std::uint64_t agent_seed, std::uint64_t switch_at,
+                            std::vector<double>& rewards, std::string* error);
+
+/// Runs the configuration's learners on run `run` of the data set. On a learner error
 /// (a rejected step) returns nullopt and sets `error`.
 std::optional<TaskResult> run_task(const ExperimentConfig& config, DataSetId dataset, std::size_t run,
                                    std::string* error);
@@ -92,8 +187,8 @@ std::vector<TaskId> shard_slice(const std::vector<TaskId>& all, std::size_t shar
 
 // ---- part files: one completed task, written atomically, verified on read
 std::string part_name(DataSetId dataset, std::size_t run);  // <arm>-<shape>-run<k>.part
-/// The exact size of a part of `trials` trials.
-std::uint64_t part_size(std::size_t trials) noexcept;
+/// The exact size of a part of `trials` trials and `learners` learners.
+std::uint64_t part_size(std::size_t trials, std::size_t learners = learner_count) noexcept;
 /// A part's bytes; write_part writes them atomically (write_file_atomic).
 std::string encode_part(std::uint64_t hash, const TaskResult& result);
 bool write_part(const std::string& path, std::uint64_t hash, const TaskResult& result, std::string* error);
@@ -110,18 +205,22 @@ struct PartRead {
     std::string error;  // "'PATH': <reason>" unless ok
 };
 /// Reads a part: its size is checked before anything is read, then its magic, header and
-/// checksum, and that it holds this configuration (`hash`) and `trials` trials.
-PartRead read_part(const std::string& path, std::uint64_t hash, std::size_t trials);
+/// checksum, and that it holds this configuration (`hash`), `trials` trials and `learners` learners.
+PartRead read_part(const std::string& path, std::uint64_t hash, std::size_t trials,
+                   std::size_t learners = learner_count);
 
 // ---- the outputs of a complete grid (results sorted in grid order); Table 1, the statistics
 // and the figures are computed from them by host/experiment/report.py
-bool write_runs_csv(const std::string& path, const std::vector<TaskResult>& results, std::string* error);
-bool write_curves_csv(const std::string& path, const std::vector<TaskResult>& results, std::size_t runs,
-                      std::size_t trials, std::string* error);
+// (learner columns and rows named by `learners`, the labels of the results' learners, in their order)
+bool write_runs_csv(const std::string& path, const std::vector<std::string>& learners,
+                    const std::vector<TaskResult>& results, std::string* error);
+bool write_curves_csv(const std::string& path, const std::vector<std::string>& learners,
+                      const std::vector<TaskResult>& results, std::size_t runs, std::size_t trials, std::string* error);
 /// run_curves.csv: per data set, learner and run, the run's mean reward in consecutive bins of
 /// run_curve_bin trials (the last bin holds the remainder); the input of the randomized ANOVA.
 inline constexpr std::size_t run_curve_bin = 100;
-bool write_run_curves_csv(const std::string& path, const std::vector<TaskResult>& results, std::size_t runs,
-                          std::size_t trials, std::string* error);
+bool write_run_curves_csv(const std::string& path, const std::vector<std::string>& learners,
+                          const std::vector<TaskResult>& results, std::size_t runs, std::size_t trials,
+                          std::string* error);
 
 }  // namespace srl::host
