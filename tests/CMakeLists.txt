@@ -177,6 +177,21 @@ set_tests_properties(report:quade_and_ttest PROPERTIES LABELS "report;build-inde
 add_test(NAME report:randomized_anova COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_anova.py)
 set_tests_properties(report:randomized_anova PROPERTIES LABELS "report;build-independent" TIMEOUT 300 COST 10)
 
+# host/experiment/study.py's statistics against known answers: Holm by hand, paired tests on identical
+# and shifted inputs, Wilcoxon and the t interval by hand, the ablation's contrasts and the hybrid's criterion.
+add_test(NAME report:study_statistics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_study.py)
+set_tests_properties(report:study_statistics PROPERTIES LABELS "report;build-independent" TIMEOUT 120 COST 3)
+# srl replicate --learners and --switch-at, srl study ablation and hybrid end to end on a reduced grid:
+# the six corners byte-identical to the paper's learners, a hybrid before its switch, bad lists, the
+# studies' reports, shards of a study merged. Release only (host-asan's replicate:smoke covers the parts).
+if(TARGET srl_cli)
+  add_test(NAME replicate:learners_and_studies
+    COMMAND ${SRL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/replicate/check_learners.py $<TARGET_FILE:srl_cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/learners-studies)
+  set_tests_properties(replicate:learners_and_studies PROPERTIES LABELS "replicate;build-independent" TIMEOUT 600
+    COST 15)
+endif()
+
 # Reduced learning parity of the fixed-point learners with double (the full 50-run check is
 # a benchmark: host/scripts/compare_runs.py on two `srl replicate` folders).
 if(TARGET srl_cli)

@@ -406,7 +406,10 @@ json base_manifest(const char* tool, const ExperimentConfig& config, std::size_t
            {"git_revision", SRL_GIT_REVISION},
            {"source_hash", host::source_hash()},
            {"config", config_json(config, runs)}};
-    if (!study.empty()) m["study"] = study;
+    if (!study.empty()) {
+        m["study"] = study;
+        m["default_switch_at"] = srl::default_switch_at;  // the hybrid study's reference schedule
+    }
     return m;
 }
 

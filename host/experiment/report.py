@@ -1350,10 +1350,16 @@ def main(argv=None):
     return 0
 
 
-if __name__ == "__main__":
+def run_main(main_function, name):
+    """Exits with main_function()'s status; an OSError (a full disk, a read-only folder) is one line naming
+    the file, exit status 1, no traceback."""
     try:
-        sys.exit(main())
-    except OSError as e:  # a full disk, a read-only folder: one line naming the file, no traceback
+        sys.exit(main_function())
+    except OSError as e:
         where = e.filename2 or e.filename or "?"  # filename2: the target of a rename
-        print(f"report.py: error: {where}: {e.strerror or e}", file=sys.stderr)
+        print(f"{name}: error: {where}: {e.strerror or e}", file=sys.stderr)
         sys.exit(1)
+
+
+if __name__ == "__main__":
+    run_main(main, "report.py")
