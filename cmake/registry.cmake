@@ -2,10 +2,13 @@
 # The registry for CMake: the lists that C++ includes as X-macro files, read from those
 # files, so that every list is written once.
 #   include/srl/learners.def                     SRL_LEARNER(alias, "slug", "display name")
+#   host/experiment/include/srl/host/extra_learners.def  SRL_HYBRID(alias, "slug", "display name") (and
+#                                                the rule variants, SRL_VARIANT, which C++ and Python read)
 #   host/data/include/srl/host/datasets.def      SRL_ARM(id, "display name"), SRL_SHAPE(in, hidden, out)
 #   host/experiment/include/srl/host/scalars.def SRL_SCALAR(name, C++ type)
 #
 #   srl_registry_learners(<aliases> [SLUGS <var>])  SSRL;SURL;...        [ssrl;surl;...]
+#   srl_registry_hybrids(<aliases> [SLUGS <var>])   HybridU2S;...        [hybrid-u2s;...]
 #   srl_registry_arms(<ids>)                        puma;stanford
 #   srl_registry_shapes(<networks> [DATA <var>])    3x20x3;6x7x3;6x7x6   [3x3;6x3;6x6]
 #   srl_registry_scalars(<names> [TYPES <var>])     double;float;...     [double;float;srl::q16_16;...]
@@ -33,10 +36,9 @@ function(_srl_registry_read file macro form out)
   set(${out} "${_entries}" PARENT_SCOPE)
 endfunction()
 
-function(srl_registry_learners out)
-  cmake_parse_arguments(ARG "" "SLUGS" "" ${ARGN})
-  _srl_registry_read(include/srl/learners.def SRL_LEARNER
-    "[A-Za-z_][A-Za-z0-9_]*, \"[a-z0-9-]+\", \"[^\"]+\"" _entries)
+# Sets <out> to the aliases and <slugs> to the slugs of <file>'s <macro>(alias, "slug", "name") entries.
+function(_srl_registry_aliases file macro out slugs)
+  _srl_registry_read(${file} ${macro} "[A-Za-z_][A-Za-z0-9_]*, \"[a-z0-9-]+\", \"[^\"]+\"" _entries)
   set(_aliases "")
   set(_slugs "")
   foreach(_e IN LISTS _entries)
@@ -44,6 +46,22 @@ function(srl_registry_learners out)
     list(APPEND _aliases "${CMAKE_MATCH_1}")
     list(APPEND _slugs "${CMAKE_MATCH_2}")
   endforeach()
+  set(${out} "${_aliases}" PARENT_SCOPE)
+  set(${slugs} "${_slugs}" PARENT_SCOPE)
+endfunction()
+
+function(srl_registry_learners out)
+  cmake_parse_arguments(ARG "" "SLUGS" "" ${ARGN})
+  _srl_registry_aliases(include/srl/learners.def SRL_LEARNER _aliases _slugs)
+  set(${out} "${_aliases}" PARENT_SCOPE)
+  if(ARG_SLUGS)
+    set(${ARG_SLUGS} "${_slugs}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+function(srl_registry_hybrids out)
+  cmake_parse_arguments(ARG "" "SLUGS" "" ${ARGN})
+  _srl_registry_aliases(host/experiment/include/srl/host/extra_learners.def SRL_HYBRID _aliases _slugs)
   set(${out} "${_aliases}" PARENT_SCOPE)
   if(ARG_SLUGS)
     set(${ARG_SLUGS} "${_slugs}" PARENT_SCOPE)

@@ -60,4 +60,6 @@ if(SRL_BUILD_HOST)
   # contraction), and the firmware parity tests compare its traces bit for bit.
   target_compile_options(srl_trace PRIVATE -ffp-contract=off -O1)
   target_link_libraries(srl_trace PRIVATE srl::srl srl_io CLI11::CLI11 srl_warnings)
+  # the hybrid schedules' list, extra_learners.def (srl_trace runs them in float)
+  target_include_directories(srl_trace PRIVATE ${PROJECT_SOURCE_DIR}/host/experiment/include)
 endif()

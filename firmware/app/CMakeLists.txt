@@ -10,6 +10,9 @@
 #   SRL_FW_SEED     the Agent's seed
 #   SRL_FW_EXTRA_SCALARS  further scalars the app is also built for (srl_app_<scalar>), each
 #                   with the parity tests against the host
+#   SRL_FW_EXTRA_LEARNERS  further learners the app is also built for (srl_app_<alias>): hybrid
+#                   schedules of host/experiment/include/srl/host/extra_learners.def (HybridU2S,
+#                   ...), for SRL_FW_SCALAR float, each with its parity test
 #
 # Tests (label qemu): the firmware's trace must equal, byte for byte, the trace the host tool
 # srl_trace prints for the same learner, seed and data (host/tools/trace_main.cpp). srl_trace
@@ -28,6 +31,7 @@ set(SRL_FW_SCALAR float CACHE STRING "Scalar type of the firmware app: float, do
 set(SRL_FW_SHAPE 6x7x6 CACHE STRING "Network shape of the firmware app: <inputs>x<hidden>x<outputs>")
 set(SRL_FW_SEED 1 CACHE STRING "The firmware app's Agent seed (unsigned 64-bit)")
 set(SRL_FW_EXTRA_SCALARS "" CACHE STRING "Further fixed-point scalars the firmware app is built and parity-tested for (e.g. q4_12)")
+set(SRL_FW_EXTRA_LEARNERS "" CACHE STRING "Further learners the firmware app is built and parity-tested for: hybrid schedules (HybridU2S, ...)")
 set(SRL_FW_TRIALS 0 CACHE STRING "Rows the firmware app runs when not told (0 = the whole data set)")
 set(SRL_FW_TEST_TRIALS 20000 CACHE STRING "Rows of the generated data sets the firmware app tests run")
 set(SRL_HOST_TRACE_TOOL "" CACHE FILEPATH "Host srl_trace for the parity tests (empty: build it in <build>/host-tools)")
@@ -196,6 +200,46 @@ foreach(_extra IN LISTS SRL_FW_EXTRA_SCALARS)
         HOST_MISSING_HINT "${_hint}")
       set_tests_properties(fw_app_${_extra}_${_arm}_parity PROPERTIES FIXTURES_REQUIRED fw_dataset_${_arm})
     endforeach()
+  endif()
+endforeach()
+
+# ------------------------------------------------------------------ further learners
+# SRL_FW_EXTRA_LEARNERS: the same app for hybrid schedules (extra_learners.def's SRL_HYBRID
+# aliases, with srl::default_switch_at), each with the parity test on the Puma data set when the
+# shape is a paper shape (20,000 rows: well past the switch), else on the synthetic one. srl_trace
+# runs the hybrids in float only, so the app's scalar must be float.
+srl_registry_hybrids(_hybrids)
+set(_learner_defs ${_app_defs})
+list(FILTER _learner_defs EXCLUDE REGEX "^SRL_FW_LEARNER=")
+foreach(_learner IN LISTS SRL_FW_EXTRA_LEARNERS)
+  if(NOT _learner IN_LIST _hybrids)
+    string(REPLACE ";" ", " _hybrid_list "${_hybrids}")
+    message(FATAL_ERROR "SRL_FW_EXTRA_LEARNERS: '${_learner}' is not a hybrid schedule of extra_learners.def (${_hybrid_list})")
+  endif()
+  if(NOT SRL_FW_SCALAR STREQUAL "float")
+    message(FATAL_ERROR "SRL_FW_EXTRA_LEARNERS: the hybrid schedules are parity-tested in float only "
+                        "(srl_trace), not SRL_FW_SCALAR '${SRL_FW_SCALAR}'")
+  endif()
+  set(_app srl_app_${_learner})
+  srl_add_firmware(${_app} ${_app_sources})
+  target_link_libraries(${_app} PRIVATE srl::srl)
+  target_compile_definitions(${_app} PRIVATE ${_learner_defs} "SRL_FW_LEARNER=${_learner}" "SRL_FW_SCALAR=${_scalar_type}")
+  set(_learner_args --learner ${_learner} --scalar ${SRL_FW_SCALAR} --shape ${SRL_FW_SHAPE} --seed ${SRL_FW_SEED})
+  if(_paper_shape IN_LIST _paper_shapes)
+    set(_csv "${_dataset_dir}/puma-${_paper_shape}-run0.csv")
+    set(_rows ${SRL_FW_TEST_TRIALS})
+  else()
+    set(_csv "${_synthetic}")
+    set(_rows 200)
+  endif()
+  srl_add_qemu_test(NAME fw_app_${_learner}_parity TARGET ${_app}
+    APPEND "${_csv}"
+    STDOUT_REGEX "\nend trials=${_rows} learned=${_rows} rejected=0\n$"
+    STDERR_REGEX "srl_app: ${_learner}<${SRL_FW_SCALAR},"
+    HOST_COMMAND "${_trace_tool}" ${_learner_args} --data "${_csv}"
+    HOST_MISSING_HINT "${_hint}")
+  if(_paper_shape IN_LIST _paper_shapes)
+    set_tests_properties(fw_app_${_learner}_parity PROPERTIES FIXTURES_REQUIRED fw_dataset_puma)
   endif()
 endforeach()
 

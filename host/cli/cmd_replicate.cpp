@@ -808,8 +808,10 @@ void add_replicate_command(CLI::App& app) {
                         "); also the 24 rule variants v-<n>-<w><s><g> (n s|u|n, w y|1, s a|q, g y|1; v-s-yay is "
                         "ssrl, v-s-1q1 reinforce-s) and the hybrid schedules hybrid-u2s, hybrid-n2s, reinforce-u2s, "
                         "reinforce-n2s (a hybrid also as <slug>@<switch trial>). The six corners run in every "
-                        "scalar; the other variants and the hybrids are built for --scalar " +
-                        host::extra_learner_scalars() + " only")
+                        "scalar; the other variants and the hybrids are " +
+                        (host::extra_learner_scalars().empty()
+                             ? std::string("not built in this srl (the CMake option SRL_EXTRA_LEARNER_SCALARS is empty)")
+                             : "built for --scalar " + host::extra_learner_scalars() + " only"))
         ->check(CLI::Validator(
             [](std::string& text) { return text.empty() ? std::string("must name at least one learner") : std::string(); },
             "LIST"));

@@ -565,17 +565,19 @@ def write_hybrid(folder, manifest, runs_data, run_curves, curves, figures):
     add("")
     add(f"## The answer at the default switch trial ({default})")
     add("")
-    add("Each hybrid minus SSRL and minus the coarse learner it starts as (SURL, SNRL), per data set; from the "
-        "tables below (their families).")
+    add("Each hybrid minus SSRL and minus the coarse learner it starts as (SURL, SNRL), per data set and window; "
+        "from the tables below (their families).")
     add("")
-    cols = [(h, base, w) for h in HYBRID_PARENTS for base in ("ssrl", HYBRID_PARENTS[h])
-            for w in ("first 2k", "entire run", "last 1k of run")]
-    add("| data set | " + " | ".join(f"{report.learner_name(h)} - {report.learner_name(b)}, {w}" for h, b, w in cols) +
-        " |")
-    add("|---|" + "---:|" * len(cols))
+    answer_windows = ("first 2k", "entire run", "last 1k of run")
+    add("| data set | hybrid | " + " | ".join(f"minus SSRL, {w}" for w in answer_windows) + " | " +
+        " | ".join(f"minus its start, {w}" for w in answer_windows) + " |")
+    add("|---|---|" + "---:|" * (2 * len(answer_windows)))
     index = {(key, h, base, w): x for w, rows in r["main"].items() for key, h, base, x in rows}
     for key in run_curves:
-        add(f"| {report.dataset_name(*key)} | " + " | ".join(cell(index[(key, h, b, w)]) for h, b, w in cols) + " |")
+        for h in HYBRID_PARENTS:
+            add(f"| {report.dataset_name(*key)} | {report.learner_name(h)} | " +
+                " | ".join(cell(index[(key, h, "ssrl", w)]) for w in answer_windows) + " | " +
+                " | ".join(cell(index[(key, h, HYBRID_PARENTS[h], w)]) for w in answer_windows) + " |")
     for w, rows in r["main"].items():
         lo, hi = windows[w]
         add("")
@@ -624,6 +626,10 @@ def write_hybrid(folder, manifest, runs_data, run_curves, curves, figures):
     add(f"By the criterion the best switch trial is **{r['best']}**" +
         (f"; not significantly better than {', '.join(str(s) for s in close)}" if close else
          ", significantly better than every other switch trial measured") + ". " +
+        ("Switch trial 0 is synapse-level noise from the first trial, no coarse phase at all. " if r["best"] == 0 else
+         f"The best is the {'smallest' if r['best'] == r['switches'][0] else 'largest'} switch trial measured: "
+         "the trend may go on beyond it (a sweep that reaches further tells). "
+         if r["best"] in (r["switches"][0], r["switches"][-1]) and len(r["switches"]) > 1 else "") +
         (f"This build's default, srl::default_switch_at = {default}, is that choice." if default == r["best"] else
          f"This build's default, srl::default_switch_at = {default}, is not: the criterion chooses {r['best']}."))
     add("")

@@ -13,14 +13,19 @@
 // two traces are the same when the checkpoint continues bit for bit (the firmware's resume
 // test compares a target's resumed trace with the host's uninterrupted one).
 //
-// Every learner of the registry (<srl/learners.def>, by its alias) is compiled in; the
-// scalar/shape combinations come from compile definitions (X-macro lists that
+// Every learner of the registry (<srl/learners.def>, by its alias) is compiled in, and in float
+// the hybrid schedules (<srl/host/extra_learners.def>'s SRL_HYBRID: HybridU2S, ..., with
+// srl::default_switch_at, as the firmware app builds them; float only: 4.6 s more compile time,
+// against 6.9 s with double too); the scalar/shape combinations
+// come from compile definitions (X-macro lists that
 // host/CMakeLists.txt sets from SRL_TRACE_SCALARS and SRL_TRACE_SHAPES, by default the
 // registry's scalars and shapes). Exit status: 0 the whole data set ran; 1 the data set is
 // malformed, has no data row, or cannot be read (a folder, a read error); 2 bad usage or a file
 // that cannot be opened (as the firmware app).
 #include <srl/learners.hpp>
 #include <srl/srl.hpp>
+
+#include <type_traits>
 
 #include "srl_io/csv.hpp"
 #include "srl_io/text.hpp"
@@ -90,12 +95,19 @@ struct StdoutSink {
     }
 };
 
-// "SSRL, SURL, ..." (separator ", ") or "SSRL, SURL, ... or ReinforceN" (last " or ").
+// The hybrid schedules' aliases (in float only).
+constexpr const char* hybrid_aliases[] = {
+#define SRL_HYBRID(alias, slug, name) #alias,
+#include <srl/host/extra_learners.def>
+};
+
+// "SSRL, SURL, ..." (separator ", ") or "SSRL, SURL, ... or ReinforceN" (last " or "), then the hybrids'.
 std::string learner_aliases(const char* last) {
     std::string s;
-    for (std::size_t l = 0; l < srl::learner_count; ++l)
-        s += std::string(l == 0 ? "" : (l + 1 == srl::learner_count ? last : ", ")) + srl::learners[l].alias;
-    return s;
+    for (std::size_t l = 0; l < srl::learner_count; ++l) s += std::string(l == 0 ? "" : ", ") + srl::learners[l].alias;
+    for (std::size_t h = 0; h < std::size(hybrid_aliases); ++h)
+        s += std::string(h + 1 == std::size(hybrid_aliases) ? last : ", ") + hybrid_aliases[h];
+    return s + " (the hybrid schedules in float only)";
 }
 
 struct FileCloser {
@@ -186,6 +198,11 @@ int dispatch_learner(const Options& o) {
         const char* alias = srl::learner_info(L).alias;
         if (rc == -1 && o.learner == alias) rc = run<srl::AgentOf<L, T, In, H, Out>>(alias, o);
     });
+    if constexpr (std::is_same_v<T, float>) {
+#define SRL_HYBRID(alias, slug, name) \
+    if (rc == -1 && o.learner == #alias) rc = run<srl::alias<T, In, H, Out>>(#alias, o);
+#include <srl/host/extra_learners.def>
+    }
     if (rc != -1) return rc;
     std::fprintf(stderr, "srl_trace: error: unknown learner '%s' (%s)\n", o.learner.c_str(),
                  learner_aliases(", ").c_str());

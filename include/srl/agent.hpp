@@ -60,8 +60,9 @@ constexpr bool has(Rule r, Rule terms) noexcept {
 /// sigma_j (or sigma).
 enum class Noise : std::uint8_t { synapse, unit, network, unit_to_synapse, network_to_synapse };
 
-/// A hybrid schedule's default switch trial (docs/ALGORITHM.md, "Hybrid schedules").
-inline constexpr std::uint64_t default_switch_at = 1000;
+/// A hybrid schedule's default switch trial (docs/ALGORITHM.md, "Hybrid schedules"; chosen by
+/// `srl study hybrid`, docs/STUDIES.md).
+inline constexpr std::uint64_t default_switch_at = 250;
 
 namespace detail {
 /// The switch trial, stored by the hybrid schedules only (empty, and so free, for the others).

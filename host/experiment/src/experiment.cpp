@@ -90,11 +90,10 @@ std::vector<ScalarEntry> make_scalars() {
         const char* name;
         std::array<LearnerRun, extra_learner_count> runners;
     };
-    const Extra extras[] = {
-#define SRL_EXTRA_SCALAR(name, type) {#name, detail::extra_runners<type>()},
-        SRL_EXTRA_SCALARS
+    std::vector<Extra> extras;  // none when SRL_EXTRA_LEARNER_SCALARS is empty
+#define SRL_EXTRA_SCALAR(name, type) extras.push_back({#name, detail::extra_runners<type>()});
+    SRL_EXTRA_SCALARS
 #undef SRL_EXTRA_SCALAR
-    };
     for (const Extra& e : extras)
         for (ScalarEntry& s : all)
             if (std::string_view(s.name) == e.name) s.extra = e.runners;
@@ -248,14 +247,18 @@ bool parse_learners(std::string_view list, std::uint64_t switch_at, std::string_
             choice.switch_at = n;
         }
         bool built = false;
-        for (const std::string& s : learner_scalars(*id)) built = built || s == scalar;
+        std::string where;
+        for (const std::string& s : learner_scalars(*id)) {
+            built = built || s == scalar;
+            where += (where.empty() ? "" : ", ") + s;
+        }
         if (!built) {
-            std::string where;
-            for (const std::string& s : learner_scalars(*id)) where += (where.empty() ? "" : ", ") + s;
-            error = "--learners: " + std::string(slug) + " is built for --scalar " + where + " only, not " +
-                    std::string(scalar) +
-                    " (the rule variants other than the six corners and the hybrid schedules are compiled for "
-                    "SRL_EXTRA_LEARNER_SCALARS, a CMake option)";
+            error = "--learners: " + std::string(slug) +
+                    (where.empty() ? std::string(" is not built in this srl") : " is built for --scalar " + where +
+                                                                                 " only, not " + std::string(scalar)) +
+                    " (the rule variants other than the six corners and the hybrid schedules are compiled for the "
+                    "scalars of the CMake option SRL_EXTRA_LEARNER_SCALARS" +
+                    (where.empty() ? ", empty in this build" : "") + ")";
             return false;
         }
         for (const LearnerChoice& c : out)
