@@ -123,7 +123,7 @@ endfunction()
 
 # ------------------------------------------------------------------ runtime tests
 srl_add_firmware(fw_selftest tests/selftest.cpp)
-target_link_libraries(fw_selftest PRIVATE srl::srl)  # the core checks: finiteness marks, overflow refused
+target_link_libraries(fw_selftest PRIVATE srl::srl)  # the core checks: finiteness marks, the range check and saturation
 srl_add_qemu_test(NAME fw_selftest TARGET fw_selftest
   APPEND "${CMAKE_CURRENT_SOURCE_DIR}/tests/data/hello.txt"
   EXPECT_EXIT 0

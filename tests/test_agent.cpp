@@ -382,13 +382,24 @@ TEST_CASE("the learners learn a fixed mapping", "[agent]") {
 // (float) and 2^480 (double).
 template <class F> struct Documented;
 template <> struct Documented<float> {
+    static constexpr int k = 48;
     static float value() { return std::ldexp(1.0f, 48); }
     static float initial() { return std::ldexp(1.0f, 32); }
 };
 template <> struct Documented<double> {
+    static constexpr int k = 496;
     static double value() { return std::ldexp(1.0, 496); }
     static double initial() { return std::ldexp(1.0, 480); }
 };
+// The saturation bound as docs/RELIABILITY.md states it: B = 2^(K - floor((ceil(log2 N) + 3) / 2)),
+// N the number of v, w and sigma.
+template <class A> typename A::scalar_type saturation_bound() {
+    using F = typename A::scalar_type;
+    const std::size_t n = A::hidden * A::fan_in + A::outputs * A::hidden + A::sigma_count;
+    int c = 0;
+    while ((std::size_t{1} << c) < n) ++c;
+    return std::ldexp(F(1), Documented<F>::k - (c + 3) / 2);
+}
 template <class F> F below(F x) { return std::nextafter(x, F(0)); }
 
 // A small deterministic generator for the tests' inputs.
@@ -445,33 +456,40 @@ template <class S> bool same_bits(const S& a, const S& b) {
            a.rng == b.rng && a.dither == b.dither && a.trials == b.trials;
 }
 
+/// The number of v, w and sigma of st at +-B (saturated).
+template <class A> int at_bound(const typename A::Snapshot& st) {
+    using F = typename A::scalar_type;
+    const F b = saturation_bound<A>();
+    int n = 0;
+    for (F x : st.v) n += std::fabs(x) == b ? 1 : 0;
+    for (F x : st.w) n += std::fabs(x) == b ? 1 : 0;
+    for (F x : st.sigma) n += x == b ? 1 : 0;
+    return n;
+}
+
 /// From the agent's current state: `trials` trials of random valid states and rewards. Every
-/// act() must be ok with a finite action in [0, 1]; every learn() ok, or non_finite_update with
-/// nothing changed; after each, the agent's state must lie in the documented range and its own
-/// snapshot must restore. Returns the refusals.
+/// act() must be ok with a finite action in [0, 1]; every learn() ok (float and double saturate
+/// an update that would leave the range); after each, the agent's state must lie in the
+/// documented range, every eps within 16 sigma, and its own snapshot must restore. Returns the
+/// trials after which some value was at the saturation bound.
 template <class A> int drive(A& agent, int trials, std::uint64_t seed) {
     using F = typename A::scalar_type;
     TestRng g{seed};
-    int refused = 0;
+    int saturated = 0;
     for (int t = 0; t < trials; ++t) {
         typename A::state_type x{};
         for (F& v : x) v = g.unit<F>();
         typename A::action_type o{};
         REQUIRE(agent.act(x, o) == srl::Status::ok);
         for (F v : o) REQUIRE((std::isfinite(v) && v >= F(0) && v <= F(1)));
-        const auto before = agent.snapshot();
-        const srl::Status s = agent.learn(g.unit<F>());
-        if (s != srl::Status::ok) {
-            REQUIRE(s == srl::Status::non_finite_update);
-            REQUIRE(same_bits(agent.snapshot(), before));
-            ++refused;
-        }
+        REQUIRE(agent.learn(g.unit<F>()) == srl::Status::ok);
         const auto st = agent.snapshot();
         REQUIRE(documented_range<A>(st));
         REQUIRE(A::validate(st) == srl::Status::ok);
         REQUIRE(agent.restore(st) == srl::Status::ok);
+        saturated += at_bound<A>(st) > 0 ? 1 : 0;
     }
-    return refused;
+    return saturated;
 }
 
 template <class F> void check_initial_ranges() {
@@ -581,8 +599,8 @@ template <class F, class A> void check_extremes() {
     CHECK(agent.restore(st) == srl::Status::ok);
     st.eps[0] = std::nextafter(F(16) * st.sigma[0], std::numeric_limits<F>::max());
     CHECK(agent.restore(st) == srl::Status::invalid_snapshot);
-    // from the edge itself, act() stays finite and learn() either learns or refuses, keeping
-    // the agent restorable
+    // from the edge itself, act() stays finite and learn() learns (saturating), keeping the
+    // agent restorable
     REQUIRE(agent.restore(edge) == srl::Status::ok);
     drive(agent, 50, 7);
 }
@@ -668,8 +686,8 @@ template <class F, class A> void check_top_sigma() {
     st.sigma[0] = std::numeric_limits<F>::max();
     st.eps[0] = F(0);
     CHECK(agent.restore(st) == srl::Status::invalid_snapshot);
-    // the sigmas as large as the range allows: learn() keeps them there or refuses, and every
-    // eps it draws lies within 16 sigma (|z| < 8.21), finite
+    // the sigmas as large as the range allows: learn() keeps them there (delta = 0: no step
+    // leaves the range), and every eps it draws lies within 16 sigma (|z| < 8.21), finite
     const F top = static_cast<F>(static_cast<double>(Documented<F>::value()) * 0.999 /
                                  std::sqrt(static_cast<double>(A::sigma_count)));
     for (std::size_t s = 0; s < A::sigma_count; ++s) {
@@ -703,17 +721,19 @@ TEST_CASE("restore refuses a sigma whose next noise would leave the range; learn
 
 template <class A> void check_growth() {
     using F = typename A::scalar_type;
-    // from values whose norm is a quarter of the bound, learning rates large enough that updates would
-    // soon carry them past it: learn() refuses those, so the state stays in the range and the
-    // agent's own snapshot always restores
+    // from values whose norm is a quarter of the bound (each below B), learning rates large
+    // enough that updates soon carry them past it: learn() saturates those at +-B and returns
+    // ok, so the state stays in the range and the agent's own snapshot always restores
     srl::Params<F> p;
     p.eta_w = F(64);
     p.eta_v = F(64);
     p.eta_sigma = F(8);
     A agent(p, 21);
-    REQUIRE(agent.restore(filled<A>(agent.snapshot(), spread<A>(0.25))) == srl::Status::ok);
-    const int refused = drive(agent, srl_test::sized(200, 50), 5);
-    CHECK(refused > 0);
+    const auto start = filled<A>(agent.snapshot(), spread<A>(0.25));
+    REQUIRE(std::fabs(start.v[0]) < saturation_bound<A>());
+    REQUIRE(agent.restore(start) == srl::Status::ok);
+    const int saturated = drive(agent, srl_test::sized(200, 50), 5);
+    CHECK(saturated > 0);
 }
 
 TEST_CASE("learn() keeps every learned value inside the range, so the agent's own snapshot restores", "[agent][range]") {
@@ -722,6 +742,170 @@ TEST_CASE("learn() keeps every learned value inside the range, so the agent's ow
     check_growth<srl::SSRL<float, 3, 4, 3>>();
     check_growth<srl::SNRL<float, 3, 4, 3>>();
     check_growth<srl::ReinforceU<float, 3, 4, 3>>();
+}
+
+// learn() from a state placed near the bound, with a reward that pushes it outward, by hand.
+// REINFORCE N 1x1x1 holds N = 4 values (v_0, v_bias, w, sigma): B = 2^(K - floor((2 + 3) / 2)) =
+// 2^(K - 2). With v = 0, y = logistic(0) = 1/2; eq. 2: w += eta_w delta eps; v += eta_v (...);
+// eq. 4: sigma += eta_s delta (eps^2 - sigma^2) / sigma; r_hat = (reward + r_hat) / 2.
+template <class F> void check_saturation_by_hand() {
+    using A = srl::ReinforceN<F, 1, 1, 1>;
+    const F half = std::ldexp(F(1), Documented<F>::k - 1);  // 2^(K - 1)
+    const F b = std::ldexp(F(1), Documented<F>::k - 2);
+    REQUIRE(saturation_bound<A>() == b);
+    struct Start {
+        F w, sigma, eps, r_hat;
+    };
+    // restores `start` (v = 0), acts on x = 1/2 and learns `reward`; returns the status
+    auto trial = [](A& agent, const Start& start, F reward) {
+        auto st = agent.snapshot();
+        st.v = {F(0), F(0)};
+        st.w = {start.w};
+        st.sigma = {start.sigma};
+        st.eps = {start.eps};
+        st.r_hat = start.r_hat;
+        REQUIRE(agent.restore(st) == srl::Status::ok);
+        typename A::action_type o{};
+        REQUIRE(agent.act({F(0.5)}, o) == srl::Status::ok);
+        REQUIRE(std::isfinite(o[0]));
+        return agent.learn(reward);
+    };
+    // after every saturating learn(): in the range, eps drawn within 16 sigma, act() finite
+    auto check_after = [](A& agent) {
+        const auto st = agent.snapshot();
+        REQUIRE(documented_range<A>(st));
+        CHECK(A::validate(st) == srl::Status::ok);
+        CHECK(std::isfinite(st.eps[0]));
+        CHECK(std::fabs(st.eps[0]) <= F(16) * st.sigma[0]);
+        CHECK(st.trials == 1);
+        CHECK(st.r_hat == F(0.5));
+        typename A::action_type o{};
+        CHECK(agent.act({F(0.25)}, o) == srl::Status::ok);
+        CHECK(std::isfinite(o[0]));
+    };
+    srl::Params<F> p;
+    p.eta_w = F(1);
+    p.eta_v = F(0);
+    p.eta_sigma = F(0);
+    {
+        // w = 2^(K-1) = 2B, eps = 2^(K-2), delta = 1: the new w, 1.5 2^(K-1), is above B but the
+        // norm stays inside the range: learned as the equation gives it, nothing clamped
+        A agent(p, 3);
+        REQUIRE(trial(agent, {half, half / F(16), half / F(2), F(0)}, F(1)) == srl::Status::ok);
+        CHECK(agent.output_weight(0, 0) == F(1.5) * half);
+        check_after(agent);
+    }
+    {
+        // w = 1.5 2^(K-1), eps = 2^(K-1) (16 sigma), delta = 1: the new w, 2.5 2^(K-1), is past
+        // the bound: w = B; v (eta_v = 0) stays 0 and sigma (eta_s = 0) 2^(K-5), both as the
+        // equations give them
+        A agent(p, 3);
+        REQUIRE(trial(agent, {F(1.5) * half, half / F(16), half, F(0)}, F(1)) == srl::Status::ok);
+        CHECK(agent.output_weight(0, 0) == b);
+        CHECK(agent.hidden_weight(0, 0) == F(0));
+        CHECK(agent.hidden_weight(0, 1) == F(0));
+        CHECK(agent.sigma(0, 0) == half / F(16));
+        check_after(agent);
+    }
+    {
+        // the same outward push with the signs turned: w = -1.5 2^(K-1), delta = 0 - 1 = -1: w = -B
+        A agent(p, 3);
+        REQUIRE(trial(agent, {-F(1.5) * half, half / F(16), half, F(1)}, F(0)) == srl::Status::ok);
+        CHECK(agent.output_weight(0, 0) == -b);
+        CHECK(agent.sigma(0, 0) == half / F(16));
+        check_after(agent);
+    }
+    {
+        // sigma: eta_s = 1, sigma = 2^(K-5), eps = 16 sigma, delta = 1: sigma + (256 - 1) sigma =
+        // 2^(K+3), past the bound: sigma = B; w = 1 (eta_w = 0) unchanged
+        srl::Params<F> ps = p;
+        ps.eta_w = F(0);
+        ps.eta_sigma = F(1);
+        A agent(ps, 3);
+        REQUIRE(trial(agent, {F(1), half / F(16), half, F(0)}, F(1)) == srl::Status::ok);
+        CHECK(agent.sigma(0, 0) == b);
+        CHECK(agent.output_weight(0, 0) == F(1));
+        check_after(agent);
+    }
+    {
+        // a learning rate that makes the step overflow to inf (max x 2): saturated to B
+        srl::Params<F> pi = p;
+        pi.eta_w = std::numeric_limits<F>::max();
+        A agent(pi, 3);
+        REQUIRE(trial(agent, {F(1), F(1), F(2), F(0)}, F(1)) == srl::Status::ok);
+        CHECK(agent.output_weight(0, 0) == b);
+        CHECK(agent.sigma(0, 0) == F(1));
+        check_after(agent);
+    }
+}
+
+// eq. 5 with a huge c_s: c_s sigma overflows to inf, and the step g (|eps| - c_s sigma) is
+// g x (-inf). SNRL 1x1x1 (N = 4, B = 2^(K - 2)), v = 0 so y = y* = 1/2, w = 1, sigma = 2, eps = 3,
+// x = 1/2, default rates (1/2) and c_s = max: the equations' values, by hand.
+template <class F> void check_huge_c_sigma() {
+    using A = srl::SNRL<F, 1, 1, 1>;
+    const F b = std::ldexp(F(1), Documented<F>::k - 2);
+    REQUIRE(saturation_bound<A>() == b);
+    srl::Params<F> p;
+    p.c_sigma = std::numeric_limits<F>::max();
+    REQUIRE(p.validate() == srl::Status::ok);
+    auto trial = [&](F r_hat, F reward) {
+        A agent(p, 4);
+        auto st = agent.snapshot();
+        st.v = {F(0), F(0)};
+        st.w = {F(1)};
+        st.sigma = {F(2)};
+        st.eps = {F(3)};
+        st.r_hat = r_hat;
+        REQUIRE(agent.restore(st) == srl::Status::ok);
+        typename A::action_type o{};
+        REQUIRE(agent.act({F(0.5)}, o) == srl::Status::ok);
+        REQUIRE(agent.hidden_output(0) == F(0.5));
+        REQUIRE(agent.learn(reward) == srl::Status::ok);
+        const auto now = agent.snapshot();
+        REQUIRE(documented_range<A>(now));
+        CHECK(A::validate(now) == srl::Status::ok);
+        CHECK(std::fabs(now.eps[0]) <= F(16) * now.sigma[0]);
+        CHECK(agent.act({F(0.75)}, o) == srl::Status::ok);
+        CHECK(std::isfinite(o[0]));
+        return now;
+    };
+    {
+        // delta = 0 (the reward equals r_hat): g = 0 and 0 x (-inf) is NaN in floating point, but
+        // the equation's step is exactly 0: every value stays as it was
+        const auto now = trial(F(0.5), F(0.5));
+        CHECK(now.sigma[0] == F(2));
+        CHECK(now.w[0] == F(1));
+        CHECK(now.v[0] == F(0));
+        CHECK(now.v[1] == F(0));
+        CHECK(now.r_hat == F(0.5));
+    }
+    {
+        // delta = 1/2: g = 1/2 1/2 1/2 > 0, the step -inf: sigma clamped at 0 (so eps = 0), as the
+        // equation's hugely negative value is. dw = delta y eps = 3/4: w = 1 + 3/8; backprop:
+        // dw w y (1 - y) = 3/16, v_i += 1/2 x_i 3/16 (x = 1/2, 1)
+        const auto now = trial(F(0.5), F(1));
+        CHECK(now.sigma[0] == F(0));
+        CHECK(now.eps[0] == F(0));
+        CHECK(now.w[0] == F(1.375));
+        CHECK(now.v[0] == F(0.046875));
+        CHECK(now.v[1] == F(0.09375));
+    }
+    {
+        // delta = -1/2: g < 0, the step +inf: sigma = B; w = 1 - 3/8, v_i -= 1/2 x_i 3/16
+        const auto now = trial(F(0.5), F(0));
+        CHECK(now.sigma[0] == b);
+        CHECK(now.w[0] == F(0.625));
+        CHECK(now.v[0] == F(-0.046875));
+        CHECK(now.v[1] == F(-0.09375));
+    }
+}
+
+TEST_CASE("learn() saturates an update that would leave the range at +-B, by hand", "[agent][range]") {
+    check_saturation_by_hand<float>();
+    check_saturation_by_hand<double>();
+    check_huge_c_sigma<float>();
+    check_huge_c_sigma<double>();
 }
 
 }  // namespace

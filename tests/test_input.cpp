@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -99,22 +100,40 @@ TEST_CASE("invalid parameters are reported and the agent refuses to run", "[inpu
     p.sigma_max = lim::infinity(); expect_invalid(p); p = {};
 }
 
-TEST_CASE("an update that would overflow is rejected and nothing changes", "[input]") {
-    // float with eta_w = 3e38 and an eps of 100 (from a sigma of 10): eta_w * delta * y * eps overflows.
+TEST_CASE("an update that would overflow saturates; the values that do not overflow are the equations'", "[input]") {
+    // float with eta_w = 3e38 and an eps of 100 (from a sigma of 10): eta_w * delta * y * eps
+    // overflows to inf for every w_kj (y_k > 0.01 here). learn() sets each to the saturation
+    // bound B = 2^45 (docs/RELIABILITY.md: 2^(48 - floor((ceil(log2 14) + 3) / 2)), 14 values)
+    // and returns ok. The new v and sigma do not depend on the new w (backpropagation reads the
+    // old ones), so they, the next noise and r_hat equal those of a twin with the default eta_w,
+    // whose update stays inside the range.
     srl::Params<float> p;
     p.eta_w = 3e38f;
     using A = srl::SSRL<float, 2, 2, 2>;
     A agent(p, 3);
+    A twin(srl::Params<float>{}, 3);
     auto st = agent.snapshot();
     for (float& e : st.eps) e = 100.0f;
     for (float& s : st.sigma) s = 10.0f;
     REQUIRE(agent.restore(st) == srl::Status::ok);
+    REQUIRE(twin.restore(st) == srl::Status::ok);
     agent.act(std::array<float, 2>{0.5f, 0.5f});
-    const auto before = agent.snapshot();
-    CHECK(agent.learn(1.0f) == srl::Status::non_finite_update);
-    CHECK(same_state<A>(agent.snapshot(), before));
+    twin.act(std::array<float, 2>{0.5f, 0.5f});
+    CHECK(agent.learn(1.0f) == srl::Status::ok);
+    REQUIRE(twin.learn(1.0f) == srl::Status::ok);
     const auto after = agent.snapshot();
-    for (float w : after.w) CHECK(srl::math::is_finite(w));
+    const auto expected = twin.snapshot();
+    for (float w : after.w) CHECK(w == 35184372088832.0f);  // 2^45
+    for (float w : expected.w) CHECK(std::fabs(w) < 100.0f);
+    CHECK(after.v == expected.v);
+    CHECK(after.sigma == expected.sigma);
+    CHECK(after.eps == expected.eps);
+    CHECK(after.r_hat == expected.r_hat);
+    CHECK(after.rng == expected.rng);
+    CHECK(A::validate(after) == srl::Status::ok);
+    std::array<float, 2> o{};
+    CHECK(agent.act(std::array<float, 2>{0.25f, 0.75f}, o) == srl::Status::ok);
+    for (float x : o) CHECK(srl::math::is_finite(x));
 }
 
 TEST_CASE("restore rejects non-finite or impossible states", "[input]") {

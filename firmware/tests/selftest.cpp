@@ -183,11 +183,13 @@ template <class F> bool finiteness_marks_work() {
 }
 
 // The range check of the learned values on this target (a scalar FPU: the sum of squares in
-// learn()'s update loops; elsewhere the exponent carry, then the sum): REINFORCE N 1x1x1 with
-// eta_w = 1 and the other rates 0, from w = a 2^(K-1) and eps = e 2^(K-1), K = 48 (float) or
-// 496 (double), reward 1 over r_hat 0: the new w is (a + e) 2^(K-1), in range when
-// (a + e)^2 / 4 (plus sigma's tiny square) is below 1. a = 1, e = 0.5 learns; a = 1.5, e = 1 is
-// refused with nothing changed; validate() draws the line at w = 2^K.
+// learn()'s update loops; elsewhere the exponent carry, then the sum) and the saturation behind
+// it: REINFORCE N 1x1x1 with eta_w = 1 and the other rates 0, from w = a 2^(K-1) and
+// eps = e 2^(K-1), K = 48 (float) or 496 (double), reward 1 over r_hat 0: the new w is
+// (a + e) 2^(K-1), in range when (a + e)^2 / 4 (plus sigma's tiny square) is below 1. a = 1,
+// e = 0.5 learns w = 1.5 2^(K-1); a = 1.5, e = 1 leaves the range and saturates w at the bound
+// B = 2^(K-2) (docs/RELIABILITY.md: 4 values), sigma and v unchanged; validate() draws the line
+// at w = 2^K.
 template <class F, int K> bool range_check_works() {
     using A = srl::ReinforceN<F, 1, 1, 1>;
     srl::Params<F> p;
@@ -209,7 +211,9 @@ template <class F, int K> bool range_check_works() {
         return agent.learn(F(1));
     };
     bool ok = attempt(F(1), F(0.5)) == srl::Status::ok && agent.output_weight(0, 0) == F(1.5) * half;
-    ok = ok && attempt(F(1.5), F(1)) == srl::Status::non_finite_update && agent.output_weight(0, 0) == F(1.5) * half;
+    ok = ok && attempt(F(1.5), F(1)) == srl::Status::ok && agent.output_weight(0, 0) == half / F(2) &&
+         agent.sigma(0, 0) == half / F(16) && agent.hidden_weight(0, 0) == F(0) && agent.hidden_weight(0, 1) == F(0) &&
+         A::validate(agent.snapshot()) == srl::Status::ok;
     auto st = agent.snapshot();
     st.sigma = {F(0)};
     st.eps = {F(0)};
@@ -219,29 +223,37 @@ template <class F, int K> bool range_check_works() {
     return ok && A::validate(st) == srl::Status::ok;
 }
 
-// An update that overflows float (eta_w = 3e38, eps = 100) is refused and changes nothing.
-bool overflow_is_refused() {
+// An update that overflows float (eta_w = 3e38, eps = 100) saturates every w at the bound 2^45
+// (14 values: 2^(48 - floor((4 + 3) / 2))) and returns ok; v, sigma and the next noise are those
+// of a twin with the default eta_w, whose update stays inside the range.
+bool overflow_saturates() {
     srl::Params<float> p;
     p.eta_w = 3e38f;
     using A = srl::SSRL<float, 2, 2, 2>;
     static A agent(p, 3);
+    static A twin(srl::Params<float>{}, 3);
     auto st = agent.snapshot();
     for (float& e : st.eps) e = 100.0f;
     for (float& s : st.sigma) s = 10.0f;  // |eps| <= 16 sigma, as a draw gives
-    if (agent.restore(st) != srl::Status::ok) return false;
+    if (agent.restore(st) != srl::Status::ok || twin.restore(st) != srl::Status::ok) return false;
     agent.act(std::array<float, 2>{0.5f, 0.5f});
-    const auto before = agent.snapshot();
-    if (agent.learn(1.0f) != srl::Status::non_finite_update) return false;
+    twin.act(std::array<float, 2>{0.5f, 0.5f});
+    if (agent.learn(1.0f) != srl::Status::ok || twin.learn(1.0f) != srl::Status::ok) return false;
     const auto after = agent.snapshot();
-    return after.w == before.w && after.v == before.v && after.sigma == before.sigma && after.eps == before.eps;
+    const auto expected = twin.snapshot();
+    for (float w : after.w) {
+        if (w != 35184372088832.0f) return false;  // 2^45
+    }
+    return after.v == expected.v && after.sigma == expected.sigma && after.eps == expected.eps &&
+           A::validate(after) == srl::Status::ok;
 }
 
 void test_core() {
     check(finiteness_marks_work<float>(), "core: finiteness marks find inf and NaN (float)");
     check(finiteness_marks_work<double>(), "core: finiteness marks find inf and NaN (double)");
-    check(range_check_works<float, 48>(), "core: learn() refuses an update past the range, 2^48 (float)");
-    check(range_check_works<double, 496>(), "core: learn() refuses an update past the range, 2^496 (double)");
-    check(overflow_is_refused(), "core: an overflowing float update is refused, state unchanged");
+    check(range_check_works<float, 48>(), "core: learn() saturates an update past the range, 2^48 (float)");
+    check(range_check_works<double, 496>(), "core: learn() saturates an update past the range, 2^496 (double)");
+    check(overflow_saturates(), "core: an overflowing float update saturates at 2^45");
 }
 
 }  // namespace

@@ -190,9 +190,12 @@ public:
     }
 
     /// One trial's updates for the reward of the last act(), then the next
-    /// trial's noise. A bad reward (NaN, infinite, outside [0,1]), a learn()
-    /// without act(), or an update that would take a learned value out of its range
-    /// (validate(); non_finite_update) change nothing.
+    /// trial's noise. A bad reward (NaN, infinite, outside [0,1]) or a learn()
+    /// without act() changes nothing. An update that would take the learned values out of
+    /// their range (validate()) saturates: for float and double every new v, w and sigma
+    /// beyond +-B is set to +-B (docs/RELIABILITY.md, "Saturation"), and the status is ok;
+    /// fixed point saturates at its format's limits. Only a scalar type of one's own with inf
+    /// and NaN refuses a non-finite update (non_finite_update, nothing changed).
     Status learn(T reward) noexcept {
         if constexpr (hybrid) {
             return at_synapses() ? learn_at<Noise::synapse>(reward) : learn_at<first_level>(reward);
@@ -288,8 +291,10 @@ private:
             }
         }
         if constexpr (guarded) {
-            if (!Check::within(marks, [&] { return sum_of_squares(w_next, v_next, sigma_next); })) {
-                // the old bank is untouched: nothing changed
+            // outside the range: float and double saturate the new values (the slow path); a
+            // NaN weight, which no accepted state gives, or a type without the range refuses, the
+            // old bank untouched: nothing changed
+            if (!Check::within(marks, [&] { return sum_of_squares(w_next, v_next, sigma_next); }) && !saturate(next)) {
                 pending_ = false;
                 return status_ = Status::non_finite_update;
             }
@@ -450,8 +455,9 @@ public:
     /// T to -2^(2 K) in that order, must leave it negative (the norm of the values below 2^K,
     /// K = 48 for float and 496 for double; a value that is not finite fails it); for every type
     /// every sigma >= 0, |eps| <= 16 sigma (what a draw gives: the samplers' |z| is below 8.21)
-    /// and r_hat in [0, 1]. Else invalid_snapshot. From any state it accepts, act() gives finite
-    /// actions and learn() either keeps the state inside the range or refuses (non_finite_update).
+    /// and r_hat in [0, 1]. Else invalid_snapshot. From any state it accepts, with valid Params
+    /// and valid inputs, act() gives finite actions and learn() returns ok and keeps the state
+    /// inside the range (saturating where an update would leave it).
     static Status validate(const Snapshot& st) noexcept {
         if constexpr (Range::bounded) {
             if (!(sum_of_squares(st.w.data(), st.v.data(), st.sigma.data()) < zero())) {
@@ -567,6 +573,62 @@ private:
             (void)v;
             (void)sigma;
             return zero();
+        }
+    }
+
+    /// learn()'s slow path (float and double), called only when the new values in bank `next`
+    /// are not all inside the range (their sum of squares reached the bound, or one overflowed
+    /// to inf): every new w, v and sigma beyond +-B is set to +-B, the values within it are
+    /// left as the equations gave them, and the state is inside the range again (N values within
+    /// +-B: detail::norm_marks::saturation, B = 2^(K - floor((ceil(log2 N) + 3) / 2)), N the
+    /// number of v, w and sigma). The next noise is then drawn from the clamped sigma, so
+    /// |eps| <= 16 sigma as ever. True when the bank may become current.
+    ///
+    /// Can a new value be NaN? From a state validate() accepts, with valid Params (every rate
+    /// finite, c_s >= 0), |delta| <= 1 and every y and x in [0, 1]: each old |w|, |v| and sigma
+    /// is below 2^K and |eps| below 2^(K + 4), so
+    ///  - dw = delta y_k eps is below 2^(K + 4) and backpropagation's sum_j dw w below
+    ///    2^(2 K + 24): finite. eta_w dw and eta_v x back (a finite rate times a finite value)
+    ///    are finite or +-inf, never 0 x inf; added to a finite w or v they give a finite
+    ///    value or +-inf, never inf - inf. So no w or v is NaN.
+    ///  - eq. 4: eps^2 - sigma^2 is finite, eta_s delta (y*) finite, their product finite or
+    ///    +-inf, divided by sigma > 0 (or 1) and added to sigma: finite or +-inf.
+    ///  - eq. 5: c_s sigma overflows to inf when c_s is huge (float: above about 2^80), and then
+    ///    g (|eps| - c_s sigma) = g x (-inf) is NaN exactly when the gain g = eta_s delta (y*) is
+    ///    0 (delta = 0 whenever the reward equals r_hat; or y* = 0; or the product underflows).
+    ///    The equation's value is then the old sigma exactly: g = 0 multiplies the finite real
+    ///    |eps| - c_s sigma. So a NaN sigma is replaced by the old sigma (then bounded as the
+    ///    others).
+    /// A NaN w or v cannot arise, but would be refused (false), so the state never holds one.
+    /// A scalar type of one's own with inf and NaN has no documented range: it refuses.
+    SRL_NOINLINE bool saturate(unsigned next) noexcept {
+        if constexpr (Range::bounded) {
+            constexpr T bound = Check::saturation;
+            auto clamp = [](T& x) {
+                if (x > bound) {
+                    x = bound;
+                } else if (x < -bound) {
+                    x = -bound;
+                }
+            };
+            for (W& x : w_[next]) {
+                if (!(x == x)) return false;
+                clamp(x);
+            }
+            for (T& x : v_[next]) {
+                if (!(x == x)) return false;
+                clamp(x);
+            }
+            const T* const old_sigma = sigma_[bank_].data();
+            T* const sigma = sigma_[next].data();
+            for (std::size_t s = 0; s < sigma_count; ++s) {
+                if (!(sigma[s] == sigma[s])) sigma[s] = old_sigma[s];  // eq. 5's 0 x inf: the step is 0
+                clamp(sigma[s]);  // sigma >= 0 already (the update clamps it at 0)
+            }
+            return true;
+        } else {
+            (void)next;
+            return false;
         }
     }
 

@@ -4,8 +4,10 @@
 // scalar_traits<T> (all static and noexcept), and nothing else:
 //
 //   is_specialized, name                 true; a short name ("float", "q4_12")
-//   has_non_finite                       T has inf/NaN: the Agent checks every update and
-//                                        keeps the old values when one is not finite
+//   has_non_finite                       T has inf/NaN: the Agent checks every update
+//                                        (float, double: saturates it at the range of the
+//                                        learned values; other types: keeps the old values
+//                                        when one is not finite)
 //   T from_double(double)                constexpr, for compile-time constants (Params)
 //   double to_double(T)                  exact where T allows; inspection on the host
 //   bool is_finite(T)
@@ -186,6 +188,14 @@ template <class F, std::size_t N> struct norm_marks {
     }
     /// N values below 2^fast_log2 have a sum of squares below norm_limit / 2.
     static constexpr int fast_log2 = R::value_log2 - (ceil_log2(N) + 2) / 2;
+    /// The saturation bound B = 2^saturation_log2 (docs/RELIABILITY.md, "Saturation"): N values
+    /// within +-B are inside the range, whatever the rounding. N B^2 <= 2^(2 value_log2 - 2),
+    /// since 2 floor((ceil(log2 N) + 3) / 2) >= ceil(log2 N) + 2; each rounded square is at most
+    /// B^2 (a power of two, so exact, and rounding is monotone), and each rounded sum acc + s is
+    /// at most acc + 2 s (the nearest float to acc + s is no farther from it than acc is); so
+    /// the accumulator ends at most -2^(2 value_log2) + 2 N B^2 <= -norm_limit / 2 < 0.
+    static constexpr int saturation_log2 = R::value_log2 - (ceil_log2(N) + 3) / 2;
+    static constexpr F saturation = math::detail::pow2<F>(saturation_log2);
     static constexpr marks start() noexcept {
         if constexpr (fpu) {
             return R::norm_start;

@@ -13,7 +13,7 @@ enum class Status : std::uint8_t {
     invalid_reward,     ///< learn(): the reward is NaN, infinite or outside [0,1]; nothing changed
     no_action,          ///< learn(): no successful act() since the last learn(); nothing changed
     invalid_params,     ///< the Agent was built from Params that fail Params::validate()
-    non_finite_update,  ///< learn(): an update would have taken a learned value out of its finite range; nothing changed
+    non_finite_update,  ///< learn(): an update would not have been finite, for a scalar type of one's own with inf and NaN (float and double saturate instead, refusing only a NaN weight, which no accepted state gives; fixed point saturates); nothing changed
     invalid_snapshot,   ///< restore(): a value is non-finite or out of range; nothing changed
     invalid_checkpoint,       ///< checkpoint bytes: wrong size or magic, bad CRC, truncated, or a value out of range; nothing changed
     incompatible_checkpoint,  ///< checkpoint bytes: intact, but another learner, shape or scalar, or a newer format; nothing changed
