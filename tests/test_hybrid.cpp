@@ -187,3 +187,42 @@ TEST_CASE("hybrid: a checkpoint records the schedule and continues across the sw
         for (std::size_t k = 0; k < H; ++k) CHECK(a.sigma(j, k) == resumed.sigma(j, k));
     }
 }
+
+TEST_CASE("hybrid: an agent past its switch that loads an earlier checkpoint continues as a fresh one", "[hybrid][checkpoint]") {
+    // The agent past its switch holds synapse-level sigmas in both of its banks; a checkpoint
+    // from before the switch must replace them all: every later snapshot restores (before the
+    // switch only the first level's sigmas may be non-zero), and the trials equal a fresh
+    // agent's from the same checkpoint bit for bit.
+    using A = srl::HybridN2S<float, In, H, J>;
+    A a(srl::Params<float>{}, 7, 20);
+    srl::Xoshiro128ss inputs(5);
+    auto step = [](A& agent, srl::Xoshiro128ss& g) {
+        std::array<float, In> x{};
+        std::array<float, J> tg{};
+        for (auto& v : x) v = unit_value<float>(g);
+        for (auto& v : tg) v = unit_value<float>(g);
+        (void)trial<float>(agent, x, tg);
+    };
+    for (int t = 0; t < 10; ++t) step(a, inputs);
+    std::array<std::uint8_t, srl::checkpoint_size<A>> bytes{};
+    REQUIRE(srl::save_checkpoint(a, bytes.data(), bytes.size()) == srl::Status::ok);
+    for (int t = 0; t < 30; ++t) step(a, inputs);
+    REQUIRE(a.level() == Noise::synapse);
+    A fresh(srl::Params<float>{}, 8, 20);
+    REQUIRE(srl::load_checkpoint(a, bytes.data(), bytes.size()) == srl::Status::ok);
+    REQUIRE(srl::load_checkpoint(fresh, bytes.data(), bytes.size()) == srl::Status::ok);
+    srl::Xoshiro128ss g1(77), g2(77);
+    for (int t = 0; t < 14; ++t) {  // trials 10..23: across the switch at 20
+        step(a, g1);
+        step(fresh, g2);
+        const auto sa = a.snapshot();
+        const auto sf = fresh.snapshot();
+        INFO("trial " << sa.trials);
+        CHECK(a.restore(sa) == srl::Status::ok);
+        CHECK(sa.sigma == sf.sigma);
+        CHECK(sa.w == sf.w);
+        CHECK(sa.v == sf.v);
+        CHECK(sa.eps == sf.eps);
+        CHECK(a.action() == fresh.action());
+    }
+}
