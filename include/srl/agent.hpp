@@ -598,9 +598,10 @@ private:
     ///    value or +-inf, never inf - inf. So no w or v is NaN.
     ///  - eq. 4: eps^2 - sigma^2 is finite, eta_s delta (y*) finite, their product finite or
     ///    +-inf, divided by sigma > 0 (or 1) and added to sigma: finite or +-inf.
-    ///  - eq. 5: c_s sigma overflows to inf when c_s is huge (float: above about 2^80), and then
-    ///    g (|eps| - c_s sigma) = g x (-inf) is NaN exactly when the gain g = eta_s delta (y*) is
-    ///    0 (delta = 0 whenever the reward equals r_hat; or y* = 0; or the product underflows).
+    ///  - eq. 5: c_s sigma overflows to inf when c_s is huge (above 2^80 for float, 2^528 for
+    ///    double), and then g (|eps| - c_s sigma) = g x (-inf) is NaN exactly when the gain
+    ///    g = eta_s delta (y*) is 0 (delta = 0 whenever the reward equals r_hat; or y* = 0; or
+    ///    the product underflows).
     ///    The equation's value is then the old sigma exactly: g = 0 multiplies the finite real
     ///    |eps| - c_s sigma. So a NaN sigma is replaced by the old sigma (then bounded as the
     ///    others).
@@ -609,28 +610,15 @@ private:
     SRL_NOINLINE bool saturate(unsigned next) noexcept {
         if constexpr (Range::bounded) {
             constexpr T bound = Check::saturation;
-            auto clamp = [](T& x) {
-                if (x > bound) {
-                    x = bound;
-                } else if (x < -bound) {
-                    x = -bound;
-                }
-            };
-            for (W& x : w_[next]) {
-                if (!(x == x)) return false;
-                clamp(x);
-            }
-            for (T& x : v_[next]) {
-                if (!(x == x)) return false;
-                clamp(x);
-            }
             const T* const old_sigma = sigma_[bank_].data();
             T* const sigma = sigma_[next].data();
             for (std::size_t s = 0; s < sigma_count; ++s) {
                 if (!(sigma[s] == sigma[s])) sigma[s] = old_sigma[s];  // eq. 5's 0 x inf: the step is 0
-                clamp(sigma[s]);  // sigma >= 0 already (the update clamps it at 0)
             }
-            return true;
+            // sigma >= 0 already (the update clamps it at 0): bounded as the weights
+            return detail::saturate_values(w_[next].data(), Out * Hidden, bound) &&
+                   detail::saturate_values(v_[next].data(), Hidden * (In + 1), bound) &&
+                   detail::saturate_values(sigma, sigma_count, bound);
         } else {
             (void)next;
             return false;

@@ -220,6 +220,22 @@ template <class F, std::size_t N> struct norm_marks {
     }
 };
 
+/// The Agent's saturation of the learned values (float and double): every p[i] beyond +-bound
+/// set to +-bound, in index order; false, stopping there, at a NaN (which no bound makes a value
+/// of). A function of its own, shared by every Agent of F: a slow path, kept out of learn().
+template <class F> SRL_NOINLINE bool saturate_values(F* p, std::size_t n, F bound) noexcept {
+    for (std::size_t i = 0; i < n; ++i) {
+        const F x = p[i];
+        if (!(x == x)) return false;
+        if (x > bound) {
+            p[i] = bound;
+        } else if (x < -bound) {
+            p[i] = -bound;
+        }
+    }
+    return true;
+}
+
 /// The rounding offsets of a type that rounds to nearest: none.
 struct no_dither {
     static constexpr no_dither from_seed(std::uint64_t) noexcept { return {}; }
