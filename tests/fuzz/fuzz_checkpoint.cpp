@@ -2,10 +2,11 @@
 // libFuzzer target for load_checkpoint (<srl/checkpoint.hpp>) in the four scalars (double,
 // float, q16_16, q4_12) and the six learners. Any byte string must either be refused with
 // invalid_checkpoint or incompatible_checkpoint and leave the agent exactly as it was, or be
-// accepted; after an accepted load, 100 trials of random valid input must give ok from act()
-// with finite actions in [0, 1], learn() must return ok or refuse the update (non_finite_update)
-// with nothing changed, and the agent's own checkpoint must load again. ASan and UBSan watch
-// every step.
+// accepted; after an accepted load, 100 trials of random valid input (states and rewards in
+// [0, 1]) must give ok from act() with finite actions in [0, 1] and ok from learn() (float and
+// double saturate an update that would leave the range), the state must stay inside the range
+// (validate()), and the agent's own checkpoint must load again. Any violation aborts, which
+// libFuzzer reports as a crash. ASan and UBSan watch every step.
 //
 // Input: byte 0 chooses the scalar (bits 0-1) and how the rest becomes a checkpoint (bits 2-3),
 // byte 1 the learner (mod 6), bytes 2.. the data. So that the CRC does not stop the fuzzer at
@@ -18,8 +19,8 @@
 //      as the data's first byte says; sigma made non-negative, |eps| <= 8 sigma, r_hat in
 //      [0, 1]): many accepted loads of extreme states, and refusals around the bound
 // SRL_FUZZ_SCALAR=0..3 (environment) fixes the scalar (double, float, q16_16, q4_12), for runs
-// per scalar; SRL_FUZZ_STATS=1 prints at exit how many loads were accepted and how many
-// learn() calls refused an update.
+// per scalar; SRL_FUZZ_STATS=1 prints at exit how many loads were accepted, how many learn()
+// calls there were after them and after how many a value was at the saturation bound.
 #include <srl/checkpoint.hpp>
 #include <srl/learners.hpp>
 #include <srl/srl.hpp>
@@ -43,19 +44,19 @@ void require(bool ok) {
 struct Stats {
     unsigned long long inputs[4] = {};
     unsigned long long accepted[4] = {};
-    unsigned long long learned = 0;
-    unsigned long long refused = 0;
+    unsigned long long learned[4] = {};
+    unsigned long long saturated[4] = {};
 };
 Stats stats;
 
 void print_stats() {
     const char* names[4] = {"double", "float", "q16_16", "q4_12"};
     for (int s = 0; s < 4; ++s) {
-        std::fprintf(stderr, "fuzz_checkpoint: %s: %llu inputs, %llu accepted loads\n", names[s], stats.inputs[s],
-                     stats.accepted[s]);
+        std::fprintf(stderr,
+                     "fuzz_checkpoint: %s: %llu inputs, %llu accepted loads, then %llu learn() calls, all ok, "
+                     "%llu of them with a value at the saturation bound\n",
+                     names[s], stats.inputs[s], stats.accepted[s], stats.learned[s], stats.saturated[s]);
     }
-    std::fprintf(stderr, "fuzz_checkpoint: after accepted loads, learn() ok %llu, refused %llu\n", stats.learned,
-                 stats.refused);
 }
 
 int fixed_scalar() {
@@ -156,6 +157,26 @@ template <class A> void make_in_range(typename A::Snapshot& st, unsigned over) {
     st.r_hat = r;
 }
 
+// Whether a v, w or sigma of st is at the saturation bound of docs/RELIABILITY.md,
+// B = 2^(K - floor((ceil(log2 N) + 3) / 2)) (float and double; fixed point: never).
+template <class A> bool at_saturation(const typename A::Snapshot& st) {
+    using T = typename A::scalar_type;
+    if constexpr (std::is_floating_point_v<T>) {
+        constexpr std::size_t n = A::hidden * A::fan_in + A::outputs * A::hidden + A::sigma_count;
+        int c = 0;
+        while ((std::size_t{1} << c) < n) ++c;
+        const T b = std::ldexp(T(1), srl::detail::state_range<T>::value_log2 - (c + 3) / 2);
+        bool at = false;
+        for (T x : st.v) at = at || std::fabs(x) == b;
+        for (T x : st.w) at = at || std::fabs(x) == b;
+        for (T x : st.sigma) at = at || x == b;
+        return at;
+    } else {
+        (void)st;
+        return false;
+    }
+}
+
 template <class A> void exercise(const std::uint8_t* data, std::size_t size, unsigned mode, int scalar) {
     using T = typename A::scalar_type;
     using tr = srl::scalar_traits<T>;
@@ -207,15 +228,11 @@ template <class A> void exercise(const std::uint8_t* data, std::size_t size, uns
         typename A::action_type o{};
         require(agent.act(x, o) == srl::Status::ok);
         for (T v : o) require(tr::is_finite(v) && v >= T{} && v <= tr::from_double(1.0));
-        const typename A::Snapshot pre = agent.snapshot();
-        const srl::Status l = agent.learn(tr::uniform01(g.next()));
-        if (l == srl::Status::ok) {
-            ++stats.learned;
-        } else {
-            require(l == srl::Status::non_finite_update);
-            require(same_bits(agent.snapshot(), pre));
-            ++stats.refused;
-        }
+        require(agent.learn(tr::uniform01(g.next())) == srl::Status::ok);
+        const typename A::Snapshot now = agent.snapshot();
+        require(A::validate(now) == srl::Status::ok);
+        ++stats.learned[scalar];
+        if (at_saturation<A>(now)) ++stats.saturated[scalar];
     }
     // the agent's own checkpoint loads again
     std::vector<std::uint8_t> again(n);
