@@ -267,6 +267,36 @@ SRL_ALWAYS_INLINE constexpr std::int32_t mul_shr_words(std::int32_t a, std::int3
     }
 }
 
+/// Whether mul_shr32_digits<Rounding>(a, r) is exact for every 32-bit a: with r = rh 2^16 + rl
+/// (16-bit digits), its sum u (below) stays inside int32 when 2^15 rl + (2^16 - 1) rh + 2^15 <= 2^31
+/// (2^15 rl bounds |ah rl|, (2^16 - 1) rh bounds al rh, rl - 1 + 2^15 the carry and the rounding).
+/// True for the reciprocals of the learners' dimensions (2^32 / 7: rl = 18725, rh = 9362).
+SRL_ALWAYS_INLINE constexpr bool mul_shr32_digits_fit(std::uint32_t r) noexcept {
+    const std::uint64_t rl = r & 0xFFFFU;
+    const std::uint64_t rh = r >> 16;
+    return r < (std::uint32_t{1} << 31) &&
+           (rl << 15) + 0xFFFFU * rh + (std::uint64_t{1} << 15) <= (std::uint64_t{1} << 31);
+}
+
+/// floor((a r + 2^31) / 2^32) (Rounding nearest) or floor(a r / 2^32) (truncate) for a 32-bit a and
+/// 0 <= r < 2^31 with mul_shr32_digits_fit(r): mul_shr_words<Overflow, Rounding, 32>(a, r) bit for
+/// bit, without a 64-bit sum. With a = ah 2^16 + al and r = rh 2^16 + rl (ah = floor(a / 2^16),
+/// al, rl in [0, 2^16)): a r + h 2^31 = ah rh 2^32 + u 2^16 + t, where
+/// u = ah rl + al rh + floor(al rl / 2^16) + h 2^15 and t = al rl mod 2^16 < 2^16, so the quotient
+/// is ah rh + floor(u / 2^16) exactly (t never carries into it). Four 16 x 16-bit products, no
+/// carry tests.
+template <class Rounding>
+SRL_ALWAYS_INLINE constexpr std::int32_t mul_shr32_digits(std::int32_t a, std::uint32_t r) noexcept {
+    const std::int32_t ah = shr_floor(a, 16);                                  // [-2^15, 2^15)
+    const auto al = static_cast<std::int32_t>(static_cast<std::uint32_t>(a) & 0xFFFFU);
+    const auto rh = static_cast<std::int32_t>(r >> 16);                        // < 2^15
+    const auto rl = static_cast<std::int32_t>(r & 0xFFFFU);
+    const auto low = static_cast<std::uint32_t>(static_cast<std::uint32_t>(al) * static_cast<std::uint32_t>(rl));
+    const std::int32_t half = std::is_same_v<Rounding, nearest> ? (std::int32_t{1} << 15) : 0;
+    const auto u = static_cast<std::int32_t>(ah * rl + al * rh + static_cast<std::int32_t>(low >> 16) + half);
+    return static_cast<std::int32_t>(ah * rh + shr_floor(u, 16));
+}
+
 /// mul_shr_words out of line: srl::fixed's 32-bit operator* on targets without a long multiply.
 /// Inline, its ~40 instructions at every product of an unrolled learner cost more flash than a
 /// Cortex-M0 part of 32 KiB holds; as a call it costs a few more instructions per product

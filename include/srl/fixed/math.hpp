@@ -181,8 +181,14 @@ SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> div_count(fixed<Rep, F, O, R> x,
     constexpr int k = std::numeric_limits<Rep>::digits + 1;            // 32 for int32_t, 16 for int16_t
     const auto r = static_cast<W>(qmath::reciprocal<UW>(n, k));        // <= 2^digits
     if constexpr (sizeof(Rep) == 4 && SRL_NO_LONG_MULTIPLY) {
-        // no 64-bit multiply instruction: on words (r < 2^31 for n >= 3; n == 2 is r = 2^31)
-        if (n != 2U) return T::from_raw(detail::fx::mul_shr_words<O, R, k>(x.raw(), static_cast<std::int32_t>(r)));
+        // no 64-bit multiply instruction: on words (r < 2^31 for n >= 3; n == 2 is r = 2^31), in
+        // 16-bit digits without carries where r allows it (it folds for a constant n)
+        if (n != 2U) {
+            if (detail::fx::mul_shr32_digits_fit(static_cast<std::uint32_t>(r))) {
+                return T::from_raw(detail::fx::mul_shr32_digits<R>(x.raw(), static_cast<std::uint32_t>(r)));
+            }
+            return T::from_raw(detail::fx::mul_shr_words<O, R, k>(x.raw(), static_cast<std::int32_t>(r)));
+        }
     }
     const auto p = static_cast<W>(static_cast<W>(x.raw()) * r);        // |p| <= 2^(2 digits)
     return T::from_raw(detail::fx::narrow<O, Rep>(detail::fx::shr_round<R>(p, k)));
