@@ -185,7 +185,7 @@ template <class F> SRL_NOINLINE constexpr F exp_slow(F x) noexcept {
     return scale2(hi + hi * (T::table[j].tail + red.p), (k - j) / T::size);
 }
 
-template <class F> constexpr F exp(F x) noexcept {
+template <class F> SRL_SIZE_INLINE constexpr F exp(F x) noexcept {
     // |x| < fast, in one compare (false for NaN and +-inf; a rounding of x * x near the
     // bound only sends a value the fast path would also handle to the slow path)
     constexpr F fast2 = exp_limits<F>::fast * exp_limits<F>::fast;  // exact
@@ -196,10 +196,10 @@ template <class F> constexpr F exp(F x) noexcept {
 }  // namespace detail
 
 /// e^x in double precision: table of 2^(j/128), degree-5 polynomial.
-constexpr double exp(double x) noexcept { return detail::exp(x); }
+SRL_SIZE_INLINE constexpr double exp(double x) noexcept { return detail::exp(x); }
 
 /// e^x in single precision (float operations only): table of 2^(j/32), degree-3 polynomial.
-constexpr float exp(float x) noexcept { return detail::exp(x); }
+SRL_SIZE_INLINE constexpr float exp(float x) noexcept { return detail::exp(x); }
 
 /// Natural logarithm in double precision. log(0) = -inf; negative or NaN input gives NaN.
 constexpr double log(double x) noexcept {

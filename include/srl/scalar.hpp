@@ -223,7 +223,7 @@ template <class F> struct floating_traits {
     static constexpr F from_double(double x) noexcept { return static_cast<F>(x); }
     static constexpr double to_double(F x) noexcept { return static_cast<double>(x); }
     static constexpr bool is_finite(F x) noexcept { return math::is_finite(x); }
-    static constexpr F logistic(F z) noexcept { return F(1) / (F(1) + math::exp(-z)); }
+    SRL_SIZE_INLINE static constexpr F logistic(F z) noexcept { return F(1) / (F(1) + math::exp(-z)); }
     static constexpr F uniform01(std::uint32_t bits) noexcept {
         return static_cast<F>(bits >> 8) * F(1.0 / 16777216.0);  // 24 bits: exact in float and double
     }

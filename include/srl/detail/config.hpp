@@ -19,6 +19,16 @@
 #define SRL_UNLIKELY(x) (x)
 #endif
 
+// SRL_SIZE_INLINE forces inlining only when the compiler optimises for size (-Os, where it would
+// call a function of a hot loop, such as the exponential of the logistic, rather than inline it);
+// optimising for speed it decides itself (it inlines those anyway, and a forced inline there can
+// make it stop inlining their caller).
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__OPTIMIZE_SIZE__)
+#define SRL_SIZE_INLINE SRL_ALWAYS_INLINE
+#else
+#define SRL_SIZE_INLINE inline
+#endif
+
 /// Unroll the loop that follows completely when its trip count is a small constant (the
 /// network's dimensions): the indices fold into addressing and the loop overhead goes, which
 /// -Os would otherwise keep. Loops longer than 8 are unrolled by 8.
