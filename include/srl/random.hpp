@@ -49,14 +49,17 @@ public:
     /// Always inlined (a dozen instructions), so a caller's local copy of the generator
     /// can keep its four state words in registers.
     SRL_ALWAYS_INLINE constexpr result_type next() noexcept {
-        const std::uint32_t result = rotl(s_[1] * 5U, 7) * 9U;
-        const std::uint32_t t = s_[1] << 9;
-        s_[2] ^= s_[0];
-        s_[3] ^= s_[1];
-        s_[1] ^= s_[2];
-        s_[0] ^= s_[3];
-        s_[2] ^= t;
-        s_[3] = rotl(s_[3], 11);
+        // the reference's steps (t = s1 << 9; s2 ^= s0; s3 ^= s1; s1 ^= s2; s0 ^= s3; s2 ^= t;
+        // s3 = rotl(s3, 11)) with the intermediate words named: the new s2 is one exclusive or
+        // with a shifted operand on Arm
+        const std::uint32_t s1 = s_[1];
+        const std::uint32_t result = rotl(s1 * 5U, 7) * 9U;
+        const std::uint32_t a = s_[2] ^ s_[0];
+        const std::uint32_t b = s_[3] ^ s1;
+        s_[2] = a ^ (s1 << 9);
+        s_[1] = s1 ^ a;
+        s_[0] ^= b;
+        s_[3] = rotl(b, 11);
         return result;
     }
 
