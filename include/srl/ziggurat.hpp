@@ -78,6 +78,40 @@ template <class F> struct FloatTables {
 };
 template <class F> inline constexpr FloatTables<F> float_tables{};
 
+/// float's fast path reads this table instead: for each 9-bit index u & 0x1FF of a word u (the
+/// layer i = u & 0xFF and the sign bit 8), the layer's acceptance threshold thresholds.k[i] and
+/// the signed abscissa float_tables<float>.ws[u & 0x1FF] side by side, so that one address serves
+/// both loads (one instruction less per draw on a Cortex-M4F; double keeps the two tables); and
+/// the densities f[i] alone for the slow path.
+struct FastEntry {
+    std::uint32_t k;
+    float ws;
+};
+struct FastTableFloat {
+    FastEntry e[2 * layers];
+    float f[layers + 1];
+    constexpr FastTableFloat() noexcept : e{}, f{} {
+        for (std::size_t j = 0; j < 2 * layers; ++j) e[j] = {thresholds.k[j & (layers - 1)], float_tables<float>.ws[j]};
+        for (std::size_t i = 0; i <= layers; ++i) f[i] = float_tables<float>.f[i];
+    }
+};
+inline constexpr FastTableFloat fast_table_float{};
+
+namespace detail {
+/// The threshold and the signed abscissa of a word's index j = u & 0x1FF, and the density f[i].
+template <class F> struct LayerRead {
+    static constexpr const FloatTables<F>& t = float_tables<F>;
+    SRL_ALWAYS_INLINE static std::uint32_t k(std::uint32_t j) noexcept { return thresholds.k[j & 0xFFU]; }
+    SRL_ALWAYS_INLINE static F ws(std::uint32_t j) noexcept { return t.ws[j]; }
+    SRL_ALWAYS_INLINE static F f(std::uint32_t i) noexcept { return t.f[i]; }
+};
+template <> struct LayerRead<float> {
+    SRL_ALWAYS_INLINE static std::uint32_t k(std::uint32_t j) noexcept { return fast_table_float.e[j].k; }
+    SRL_ALWAYS_INLINE static float ws(std::uint32_t j) noexcept { return fast_table_float.e[j].ws; }
+    SRL_ALWAYS_INLINE static float f(std::uint32_t i) noexcept { return fast_table_float.f[i]; }
+};
+}  // namespace detail
+
 /// Uniform on (0, 1] with 24 bits, exact in float and double.
 template <class F> constexpr F uniform_open01(Xoshiro128ss& g) noexcept {
     return static_cast<F>((g.next() >> 8) + 1U) * F(1.0 / 16777216.0);
@@ -97,13 +131,13 @@ template <class F> struct NormalDraw {
 /// out, so that its state never needs an address in the caller (it stays in
 /// registers on the fast path).
 template <class F> SRL_NOINLINE NormalDraw<F> standard_normal_slow(Xoshiro128ss g, std::uint32_t u) noexcept {
-    constexpr const FloatTables<F>& t = float_tables<F>;
+    using t = LayerRead<F>;
     constexpr F tail_start = static_cast<F>(r);
     for (;;) {
         const std::uint32_t i = u & 0xFFU;
         const std::uint32_t m = u >> 9;
-        const F x = static_cast<F>(m) * t.ws[u & 0x1FFU];   // signed by bit 8
-        if (m < thresholds.k[i]) return {x, g};
+        const F x = static_cast<F>(m) * t::ws(u & 0x1FFU);   // signed by bit 8
+        if (m < t::k(u & 0x1FFU)) return {x, g};
         if (i == 0U) {
             F a = F(0);
             F b = F(0);
@@ -113,7 +147,7 @@ template <class F> SRL_NOINLINE NormalDraw<F> standard_normal_slow(Xoshiro128ss 
             } while (b + b < a * a);
             return {(u & 0x100U) != 0U ? -(tail_start + a) : tail_start + a, g};
         }
-        const F y = t.f[i] + uniform_open01<F>(g) * (t.f[i + 1] - t.f[i]);
+        const F y = t::f(i) + uniform_open01<F>(g) * (t::f(i + 1) - t::f(i));
         if (y < math::exp(F(-0.5) * x * x)) return {x, g};
         u = g.next();
     }
@@ -132,7 +166,8 @@ template <class F> SRL_ALWAYS_INLINE F standard_normal(Xoshiro128ss& g) noexcept
     static_assert(sizeof(F) == 4 || sizeof(F) == 8, "floating-point sampler: float or double");
     const std::uint32_t u = g.next();
     const std::uint32_t m = u >> 9;
-    if (SRL_LIKELY(m < thresholds.k[u & 0xFFU])) return static_cast<F>(m) * float_tables<F>.ws[u & 0x1FFU];
+    using t = detail::LayerRead<F>;  // thresholds.k[u & 0xFF], float_tables<F>.ws[u & 0x1FF]
+    if (SRL_LIKELY(m < t::k(u & 0x1FFU))) return static_cast<F>(m) * t::ws(u & 0x1FFU);
     const detail::NormalDraw<F> d = detail::standard_normal_slow<F>(g, u);
     g = d.g;
     return d.value;
