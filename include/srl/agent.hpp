@@ -249,9 +249,10 @@ private:
         }
         // dv_ik = back_k y_k (1 - y_k) x_i (no lambda, no 1/H: as the authors' code);  v_ik += eta_v dv_ik
         for (std::size_t k = 0; k < Hidden; ++k) back[k] = mul_unit(one() - y_[k], mul_unit(y_[k], back[k]));
+        const Buffer<fan_in> x = x_;  // a local: a store to v cannot then force a reload of x
         for (std::size_t k = 0; k < Hidden; ++k) {
             SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
-                v_next[k * fan_in + i] = tr::mul_add(v[k * fan_in + i], eta_v, mul_unit(x_[i], back[k]), dither_);
+                v_next[k * fan_in + i] = tr::mul_add(v[k * fan_in + i], eta_v, mul_unit(x[i], back[k]), dither_);
                 mark(marks, v_next[k * fan_in + i]);
             }
         }
