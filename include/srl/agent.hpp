@@ -206,7 +206,7 @@ private:
     template <Noise L> Status learn_at(T reward) noexcept {
         if (!params_ok()) return status_ = Status::invalid_params;
         if (!pending_) return status_ = Status::no_action;
-        if (!(reward >= zero() && reward <= one())) return status_ = Status::invalid_reward;
+        if (!detail::in_unit_interval(reward)) return status_ = Status::invalid_reward;
 
         const T delta = reward - r_hat_;  // r_hat from before this trial
 
@@ -645,10 +645,10 @@ private:
     }
     template <Noise L> Status forward(const state_type& state) noexcept {
         if (!params_ok()) return status_ = Status::invalid_params;
-        for (const T& value : state) {
-            if (!(value >= zero() && value <= one())) return status_ = Status::invalid_state;
+        SRL_UNROLL for (std::size_t i = 0; i < In; ++i) {
+            if (!detail::in_unit_interval(state[i])) return status_ = Status::invalid_state;
         }
-        for (std::size_t i = 0; i < In; ++i) x_[i] = state[i];
+        SRL_UNROLL for (std::size_t i = 0; i < In; ++i) x_[i] = state[i];
         x_[In] = one();  // the bias input, last
         const T* const v = v_[bank_].data();  // read once: a call on a slow path would force reloads
         const W* const w = w_[bank_].data();
