@@ -74,6 +74,20 @@ template <> struct switch_trial<true> {
     constexpr std::uint64_t switch_at() const noexcept { return trial_; }
     std::uint64_t trial_;
 };
+
+/// N values of T, each set before it is read, held without being zeroed first: an array of
+/// srl::fixed zeroes its elements on construction, stores the compiler does not remove (at -Os on
+/// a Cortex-M0 a memset call, a byte loop there); fixed point keeps the raw integers instead.
+template <class T, std::size_t N, bool = srl::fx::is_fixed<T>::value> struct Scratch {
+    std::array<T, N> v;  // float, double: not zeroed
+    SRL_ALWAYS_INLINE void set(std::size_t i, T x) noexcept { v[i] = x; }
+    SRL_ALWAYS_INLINE T operator[](std::size_t i) const noexcept { return v[i]; }
+};
+template <class T, std::size_t N> struct Scratch<T, N, true> {
+    std::array<typename T::rep, N> raw;
+    SRL_ALWAYS_INLINE void set(std::size_t i, T x) noexcept { raw[i] = x.raw(); }
+    SRL_ALWAYS_INLINE T operator[](std::size_t i) const noexcept { return T::from_raw(raw[i]); }
+};
 }  // namespace detail
 
 template <class T, std::size_t In, std::size_t Hidden, std::size_t Out, Rule R, Noise N>
@@ -231,8 +245,8 @@ private:
         //   eq. 3 (weight_y): dw_kj = delta y_k eps_*;  eq. 2: dw_kj = delta eps_*
         //   backprop: back_k = sum_j dw_kj w_kj (each sum in j order)
         //   w_kj += eta_w dw_kj
-        Buffer<Hidden> delta_y;  // delta y_k (weight_y) or delta, formed once per k (each written before it is read)
-        for (std::size_t k = 0; k < Hidden; ++k) delta_y[k] = has(R, Rule::weight_y) ? delta * y_[k] : delta;
+        detail::Scratch<T, Hidden> delta_y;  // delta y_k (weight_y) or delta, formed once per k
+        for (std::size_t k = 0; k < Hidden; ++k) delta_y.set(k, has(R, Rule::weight_y) ? delta * y_[k] : delta);
         Buffer<Hidden> back{};
         for (std::size_t j = 0; j < Out; ++j) {
             SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) {
@@ -269,9 +283,9 @@ private:
         }
         constexpr std::size_t rows = L == Noise::synapse ? Out : count_at(L);  // s = row * cols + col
         constexpr std::size_t cols = L == Noise::synapse ? Hidden : 1;
-        Buffer<cols> eta_delta_y;  // gain_y: eta_s delta y*, y* = y_k (synapse) or mean_k y_k (each written before it is read)
+        detail::Scratch<T, cols> eta_delta_y;  // gain_y: eta_s delta y*, y* = y_k (synapse) or mean_k y_k
         if constexpr (has(R, Rule::gain_y)) {
-            for (std::size_t col = 0; col < cols; ++col) eta_delta_y[col] = eta_delta * (L == Noise::synapse ? y_[col] : y_mean);
+            for (std::size_t col = 0; col < cols; ++col) eta_delta_y.set(col, eta_delta * (L == Noise::synapse ? y_[col] : y_mean));
         }
         for (std::size_t row = 0; row < rows; ++row) {
             SRL_UNROLL for (std::size_t col = 0; col < cols; ++col) {
