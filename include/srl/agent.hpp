@@ -199,7 +199,14 @@ public:
     /// action only on success.
     Status act(const state_type& state, action_type& action) noexcept {
         const Status s = forward_now(state);
-        if (s == Status::ok) action = o_;
+        if (s == Status::ok) {
+            if constexpr (narrow) {
+                // element by element: a copy of 16-bit elements is a memcpy call at -Os on a Cortex-M0
+                SRL_UNROLL for (std::size_t j = 0; j < Out; ++j) action[j] = o_[j];
+            } else {
+                action = o_;
+            }
+        }
         return s;
     }
 
