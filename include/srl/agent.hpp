@@ -252,8 +252,10 @@ private:
         //   eq. 3 (weight_y): dw_kj = delta y_k eps_*;  eq. 2: dw_kj = delta eps_*
         //   backprop: back_k = sum_j dw_kj w_kj (each sum in j order)
         //   w_kj += eta_w dw_kj
-        detail::Scratch<T, Hidden> delta_y;  // delta y_k (weight_y) or delta, formed once per k
-        for (std::size_t k = 0; k < Hidden; ++k) delta_y.set(k, has(R, Rule::weight_y) ? delta * y_[k] : delta);
+        // delta y_k (weight_y) or delta, formed once per k; y_k in [0, 1] (a logistic output), so
+        // mul_unit: the product delta y_k without a saturation test, which could not fire
+        detail::Scratch<T, Hidden> delta_y;
+        for (std::size_t k = 0; k < Hidden; ++k) delta_y.set(k, has(R, Rule::weight_y) ? mul_unit(y_[k], delta) : delta);
         Buffer<Hidden> back{};
         for (std::size_t j = 0; j < Out; ++j) {
             SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) {
@@ -269,7 +271,7 @@ private:
             }
         }
         // dv_ik = back_k y_k (1 - y_k) x_i (no lambda, no 1/H: as the authors' code);  v_ik += eta_v dv_ik
-        for (std::size_t k = 0; k < Hidden; ++k) back[k] = mul_unit(one() - y_[k], mul_unit(y_[k], back[k]));
+        for (std::size_t k = 0; k < Hidden; ++k) back[k] = mul_unit(minus_nonneg(one(), y_[k]), mul_unit(y_[k], back[k]));
         const Buffer<fan_in> x = x_;  // a local: a store to v cannot then force a reload of x
         for (std::size_t k = 0; k < Hidden; ++k) {
             SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
@@ -292,7 +294,7 @@ private:
         constexpr std::size_t cols = L == Noise::synapse ? Hidden : 1;
         detail::Scratch<T, cols> eta_delta_y;  // gain_y: eta_s delta y*, y* = y_k (synapse) or mean_k y_k
         if constexpr (has(R, Rule::gain_y)) {
-            for (std::size_t col = 0; col < cols; ++col) eta_delta_y.set(col, eta_delta * (L == Noise::synapse ? y_[col] : y_mean));
+            for (std::size_t col = 0; col < cols; ++col) eta_delta_y.set(col, mul_unit(L == Noise::synapse ? y_[col] : y_mean, eta_delta));
         }
         for (std::size_t row = 0; row < rows; ++row) {
             SRL_UNROLL for (std::size_t col = 0; col < cols; ++col) {
