@@ -596,6 +596,19 @@ private:
 
     bool params_ok() const noexcept { return status_ != Status::invalid_params; }
 
+    /// The forward sums' start: 0, or -0 for float and double, which leaves any first term t as it
+    /// is (-0 + t = t for every t; +0 + t is +0 for t = -0), so that the first product is a multiply
+    /// rather than a multiply-add. The sums differ only when every term is a zero (-0 instead of
+    /// +0), and the logistic is the same there: e^(+0) and e^(-0) are both exactly 1 (math::exp's
+    /// reduction gives r = +0 for both).
+    static constexpr Sum sum_start() noexcept {
+        if constexpr (std::is_floating_point_v<Sum>) {
+            return -Sum{};
+        } else {
+            return Sum{};
+        }
+    }
+
     // T as a term of a sum, and a sum of n terms divided by n back in T.
     SRL_ALWAYS_INLINE static Sum widen(T x) noexcept {
         if constexpr (narrow) {
@@ -677,7 +690,7 @@ private:
         const W* const w = w_[bank_].data();
         // hidden layer: net_k = (sum_i v_ik x_i) / I, y_k = logistic(lambda net_k)
         for (std::size_t k = 0; k < Hidden; ++k) {
-            Sum sum{};
+            Sum sum = sum_start();
             SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
                 sum += hidden_term(x_[i], v[k * fan_in + i]);
             }
@@ -685,7 +698,7 @@ private:
         }
         // eq. 1: net_j = (sum_k y_k (w_kj + eps_*)) / H, o_j = logistic(lambda net_j)
         for (std::size_t j = 0; j < Out; ++j) {
-            Sum sum{};
+            Sum sum = sum_start();
             SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) {
                 sum += output_term(y_[k], w[j * Hidden + k], eps_[sigma_index_at<L>(j, k)]);
             }
