@@ -717,7 +717,14 @@ private:
     template <Noise L> void draw_noise() noexcept {
         Xoshiro128ss g = noise_rng_;  // a local copy the compiler can keep in registers
         const T* const sigma = sigma_[bank_].data();
-        for (std::size_t s = 0; s < count_at(L); ++s) eps_[s] = sigma[s] * tr::standard_normal(g);
+        // two draws per iteration (in index order): half the loop's own instructions
+        constexpr std::size_t count = count_at(L);
+        std::size_t s = 0;
+        for (; s + 1 < count; s += 2) {
+            eps_[s] = sigma[s] * tr::standard_normal(g);
+            eps_[s + 1] = sigma[s + 1] * tr::standard_normal(g);
+        }
+        if (count % 2 != 0) eps_[count - 1] = sigma[count - 1] * tr::standard_normal(g);
         noise_rng_ = g;
     }
 
