@@ -16,8 +16,10 @@ T reward(const std::array<T, J>& target, const std::array<T, J>& action) noexcep
     static_assert(J >= 1, "srl::reward: at least one output");
     using tr = scalar_traits<T>;
     constexpr T one = tr::from_double(1.0);
-    T sum{};
-    for (std::size_t j = 0; j < J; ++j) sum += abs(target[j] - action[j]);
+    // from the first term rather than 0 + it: the same sum (a zero, the only term 0 + t could change,
+    // at most changes sign, and 1 - sum / J is the same then)
+    T sum = abs(target[0] - action[0]);
+    SRL_UNROLL for (std::size_t j = 1; j < J; ++j) sum += abs(target[j] - action[j]);
     return one - tr::div_count(sum, J);
 }
 
