@@ -236,10 +236,10 @@ private:
         // below the limit: the marks are accumulated as the values are stored); fixed point
         // saturates, so it has one bank and updates in place (each value is read before it is
         // overwritten).
-        const unsigned next = guarded ? bank_ ^ 1U : bank_;
-        const W* const w = w_[bank_].data();
-        const T* const v = v_[bank_].data();
-        const T* const sigma = sigma_[bank_].data();
+        const unsigned next = guarded ? bank_ ^ 1U : 0U;
+        const W* const w = w_[bank()].data();
+        const T* const v = v_[bank()].data();
+        const T* const sigma = sigma_[bank()].data();
         W* const w_next = w_[next].data();
         T* const v_next = v_[next].data();
         T* const sigma_next = sigma_[next].data();
@@ -595,6 +595,8 @@ private:
     }
 
     bool params_ok() const noexcept { return status_ != Status::invalid_params; }
+    /// bank_, known to be 0 at compile time for a type with one bank (fixed point).
+    unsigned bank() const noexcept { return guarded ? bank_ : 0U; }
 
     /// The forward sums' start: 0, or -0 for float and double, which leaves any first term t as it
     /// is (-0 + t = t for every t; +0 + t is +0 for t = -0), so that the first product is a multiply
@@ -665,7 +667,7 @@ private:
     /// A hybrid's switch: every synapse kj inherits sigma_j (unit) or sigma (network). In
     /// place, from the last synapse down, so that no sigma is overwritten before it is read.
     void spread_sigma() noexcept {
-        T* const sigma = sigma_[bank_].data();
+        T* const sigma = sigma_[bank()].data();
         for (std::size_t j = Out; j-- > 0;) {
             const T inherited = sigma[sigma_index_at<first_level>(j, 0)];
             for (std::size_t k = Hidden; k-- > 0;) sigma[j * Hidden + k] = inherited;
@@ -686,8 +688,8 @@ private:
         }
         SRL_UNROLL for (std::size_t i = 0; i < In; ++i) x_[i] = state[i];
         x_[In] = one();  // the bias input, last
-        const T* const v = v_[bank_].data();  // read once: a call on a slow path would force reloads
-        const W* const w = w_[bank_].data();
+        const T* const v = v_[bank()].data();  // read once: a call on a slow path would force reloads
+        const W* const w = w_[bank()].data();
         // hidden layer: net_k = (sum_i v_ik x_i) / I, y_k = logistic(lambda net_k)
         for (std::size_t k = 0; k < Hidden; ++k) {
             Sum sum = sum_start();
@@ -716,7 +718,7 @@ private:
 
     template <Noise L> void draw_noise() noexcept {
         Xoshiro128ss g = noise_rng_;  // a local copy the compiler can keep in registers
-        const T* const sigma = sigma_[bank_].data();
+        const T* const sigma = sigma_[bank()].data();
         // two draws per iteration (in index order): half the loop's own instructions
         constexpr std::size_t count = count_at(L);
         std::size_t s = 0;
