@@ -198,7 +198,7 @@ SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> div_count(fixed<Rep, F, O, R> x,
 /// sigma(|z|) from a 769-entry table with linear interpolation (step 1/64 on [0, 12],
 /// 1 beyond), sigma(-z) = 1 - sigma(z). 32-bit integer arithmetic only.
 template <class Rep, int F, class O, class R>
-constexpr fixed<Rep, F, O, R> logistic(fixed<Rep, F, O, R> z) noexcept {
+SRL_SIZE_INLINE constexpr fixed<Rep, F, O, R> logistic(fixed<Rep, F, O, R> z) noexcept {
     static_assert(F >= 1, "srl::logistic(fixed): needs at least one fraction bit (sigma(0) = 1/2)");
     using T = fixed<Rep, F, O, R>;
     using W = detail::fx::wide_t<Rep>;  // 32 bits for 16-bit formats

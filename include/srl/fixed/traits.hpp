@@ -74,7 +74,7 @@ template <class Rep, int F, class O, class R> struct scalar_traits<fixed<Rep, F,
     /// For inspection on the host: exact.
     static constexpr double to_double(T x) noexcept { return static_cast<double>(x); }
     static constexpr bool is_finite(T) noexcept { return true; }
-    static constexpr T logistic(T z) noexcept { return srl::logistic(z); }
+    SRL_SIZE_INLINE static constexpr T logistic(T z) noexcept { return srl::logistic(z); }
     /// [0, 1) from the top F bits of a random word (the floating-point traits use the top
     /// 24: for F <= 24 this is their value rounded down to T).
     static constexpr T uniform01(std::uint32_t bits) noexcept {
