@@ -717,7 +717,7 @@ private:
     }
 
     template <Noise L> void draw_noise() noexcept {
-        Xoshiro128ss g = noise_rng_;  // a local copy the compiler can keep in registers
+        Xoshiro128ss g = noise_rng_.copy();  // a local copy the compiler can keep in registers
         const T* const sigma = sigma_[bank()].data();
         // two draws per iteration (in index order): half the loop's own instructions
         constexpr std::size_t count = count_at(L);

@@ -65,6 +65,10 @@ public:
 
     constexpr result_type operator()() noexcept { return next(); }
 
+    /// A copy, made word by word: a plain copy of the object is a memcpy call at -Os on a
+    /// Cortex-M0, where a caller wants the words in registers.
+    SRL_ALWAYS_INLINE constexpr Xoshiro128ss copy() const noexcept { return Xoshiro128ss(Words{}, s_[0], s_[1], s_[2], s_[3]); }
+
     /// The raw state, for tests and checkpoints.
     constexpr std::uint32_t state(unsigned i) const noexcept { return s_[i & 3U]; }
 
@@ -83,6 +87,9 @@ public:
     }
 
 private:
+    struct Words {};
+    constexpr Xoshiro128ss(Words, std::uint32_t s0, std::uint32_t s1, std::uint32_t s2, std::uint32_t s3) noexcept
+        : s_{s0, s1, s2, s3} {}
     static constexpr std::uint32_t rotl(std::uint32_t x, int k) noexcept {
         return (x << k) | (x >> (32 - k));
     }
