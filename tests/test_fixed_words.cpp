@@ -2,10 +2,11 @@
 // The word-level integer paths of srl::fixed (detail/fixed_int.hpp) against the plain 64-bit
 // computations they replace: the 32 x 32 -> 64-bit products from 16-bit halves that a
 // Cortex-M0 build uses (SRL_NO_LONG_MULTIPLY), the rounding and narrowing on words, the
-// 32-bit saturating add and subtract, and the sampler's one-rounding fast path. Every
-// comparison is for bit-for-bit equality. (The host build uses the native 64-bit paths; this
-// file calls the word functions directly, and CMake also builds test_fixed and
-// test_fixed_math with SRL_NO_LONG_MULTIPLY=1 to run the whole suite on the words.)
+// 32-bit saturating add and subtract, the division by a dimension in 16-bit digits, and the
+// sampler's one-rounding fast path. Every comparison is for bit-for-bit equality. (The host
+// build uses the native 64-bit paths; this file calls the word functions directly, and CMake
+// also builds test_fixed and test_fixed_math with SRL_NO_LONG_MULTIPLY=1 to run the whole suite
+// on the words.)
 #include <srl/fixed.hpp>
 #include <srl/fixed/ziggurat.hpp>
 
@@ -124,6 +125,36 @@ TEST_CASE("fixed words: 64-bit products, rounding, narrowing and 32-bit sums equ
     }
     Words w;
     for (int n = 0; n < 200000; ++n) check_pair(w.next(), w.next());
+}
+
+TEST_CASE("fixed words: the division by a dimension in 16-bit digits equals the 64-bit product", "[fixed][words]") {
+    // div_count's reciprocals round(2^32 / n) of the dimensions, and r = 0x55555555 (n = 3), the
+    // largest that fits; a 64-bit product rounded (nearest) or floored, shifted by 32
+    std::vector<std::uint64_t> dims;
+    for (std::uint64_t n = 3; n <= 70; ++n) dims.push_back(n);
+    for (std::uint64_t n : {100ULL, 112ULL, 1000ULL, 1024ULL, 16384ULL, 65535ULL, 65536ULL, 1000003ULL}) dims.push_back(n);
+    const std::vector<std::int32_t> edges = edge_values();
+    Words w;
+    for (std::uint64_t n : dims) {
+        const auto r = static_cast<std::uint32_t>(srl::qmath::reciprocal<std::uint64_t>(n, 32));
+        INFO("n = " << n << ", r = " << r);
+        REQUIRE(fx::mul_shr32_digits_fit(r));
+        auto check = [r](std::int32_t a) {
+            const std::int64_t p = static_cast<std::int64_t>(a) * static_cast<std::int64_t>(r);
+            const auto nearest = static_cast<std::int32_t>((p + (std::int64_t{1} << 31)) >> 32);
+            const auto floor = static_cast<std::int32_t>(p >> 32);
+            if (fx::mul_shr32_digits<srl::nearest>(a, r) != nearest || fx::mul_shr32_digits<srl::truncate>(a, r) != floor) {
+                INFO("a = " << a);
+                CHECK(fx::mul_shr32_digits<srl::nearest>(a, r) == nearest);
+                CHECK(fx::mul_shr32_digits<srl::truncate>(a, r) == floor);
+            }
+        };
+        for (std::int32_t a : edges) check(a);
+        for (int k = 0; k < 2000; ++k) check(w.next());
+    }
+    CHECK(fx::mul_shr32_digits_fit(0x55555555U));
+    CHECK_FALSE(fx::mul_shr32_digits_fit(0x7FFFFFFFU));  // rl = 2^16 - 1, rh = 2^15 - 1: the sum could leave int32
+    CHECK_FALSE(fx::mul_shr32_digits_fit(0x80000000U));  // n = 2 (r = 2^31): div_count's other path
 }
 
 TEST_CASE("fixed words: saturate_to clamps every value of a wide sweep as the compare pair did", "[fixed][words]") {

@@ -157,6 +157,27 @@ TEST_CASE("special values of exp(float)", "[math]") {
     CHECK(srl::math::exp(dlim::denorm_min()) == 1.0);
 }
 
+TEST_CASE("in_unit_interval_bits(float) is x >= 0 && x <= 1 for every kind of float", "[math]") {
+    // the act() and learn() input check of Cortex-M4F/M7 builds, on the host: a sweep of bit
+    // patterns over the whole 32-bit range, and every pattern near the ends of [0, 1]
+    auto same = [](std::uint32_t u) {
+        float x = 0.0f;
+        std::memcpy(&x, &u, sizeof x);
+        const bool want = x >= 0.0f && x <= 1.0f;
+        if (srl::detail::in_unit_interval_bits(x) != want) {
+            INFO("bits = " << u);
+            CHECK(srl::detail::in_unit_interval_bits(x) == want);
+        }
+    };
+    for (std::uint64_t u = 0; u <= 0xFFFFFFFFULL; u += 4093) same(static_cast<std::uint32_t>(u));
+    for (std::uint32_t base : {0x00000000U, 0x3F800000U, 0x80000000U, 0x7F800000U, 0xFF800000U, 0x7FC00000U, 0xFFC00000U}) {
+        for (std::uint32_t d = 0; d < 4096; ++d) {
+            same(base + d);
+            same(base - d);
+        }
+    }
+}
+
 TEST_CASE("all_finite finds inf and NaN anywhere", "[math]") {
     double a[37];
     for (int i = 0; i < 37; ++i) a[i] = (i - 18) * 1e300;

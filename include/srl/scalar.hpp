@@ -66,27 +66,23 @@ SRL_ALWAYS_INLINE constexpr F abs(F x) noexcept {
 
 namespace detail {
 
-/// x >= 0 && x <= 1 (false for NaN), for a state input or a reward. float on a
-/// target with a scalar FPU (Cortex-M4F/M7, as finite_marks below) tests the bits, one or two
-/// integer compares instead of two floating-point compares each with a move of the flags:
-/// the values in [+0, 1] are exactly the bit patterns from 0 to those of 1.0, and -0 (which
-/// compares equal to 0) is the sign bit alone; every other pattern is negative, above 1, an
-/// infinity or a NaN.
+/// x >= 0 && x <= 1 for a float, on its bits: the values in [+0, 1] are exactly the bit patterns
+/// from 0 to those of 1.0, and -0 (which compares equal to 0) is the sign bit alone; every other
+/// pattern is negative, above 1, an infinity or a NaN.
+SRL_ALWAYS_INLINE bool in_unit_interval_bits(float x) noexcept {
+    std::uint32_t u = 0;
+    std::memcpy(&u, &x, sizeof u);
+    return u <= 0x3F800000U || u == 0x80000000U;
+}
+
+/// x >= 0 && x <= 1 (false for NaN), for a state input or a reward. float on a target with a
+/// scalar FPU (Cortex-M4F/M7, as finite_marks below) tests the bits (in_unit_interval_bits): one
+/// or two integer compares instead of two floating-point compares, each with a move of the flags.
 template <class T> SRL_ALWAYS_INLINE bool in_unit_interval(const T& x) noexcept {
-    constexpr T one = scalar_traits<T>::from_double(1.0);
-    if constexpr (std::is_floating_point_v<T>) {
 #if defined(__ARM_FP) && !defined(__ARM_NEON) && !defined(__aarch64__)
-        if constexpr (sizeof(T) == 4 && (__ARM_FP & 4) != 0) {
-            using U = typename math::detail::bits_of<T>::uint;
-            constexpr int width = static_cast<int>(sizeof(T) * 8);
-            constexpr U one_bits = static_cast<U>(static_cast<U>(math::detail::bits_of<T>::bias) << math::detail::bits_of<T>::mantissa);
-            constexpr U minus_zero = static_cast<U>(U{1} << (width - 1));
-            U u = 0;
-            std::memcpy(&u, &x, sizeof u);
-            return u <= one_bits || u == minus_zero;
-        }
+    if constexpr (std::is_same_v<T, float> && (__ARM_FP & 4) != 0) return in_unit_interval_bits(x);
 #endif
-    }
+    constexpr T one = scalar_traits<T>::from_double(1.0);
     return x >= T{} && x <= one;
 }
 
