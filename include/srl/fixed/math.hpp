@@ -126,7 +126,7 @@ inline constexpr LogisticTable logistic_table{};
 
 /// sigma(z) - 1/2 in Q.29 for z = p / 2^18 in [0, 12) (p < 12 * 2^18): linear
 /// interpolation in the table; 32-bit arithmetic only.
-constexpr std::uint32_t logistic_half_q29(std::uint32_t p) noexcept {
+SRL_SIZE_INLINE constexpr std::uint32_t logistic_half_q29(std::uint32_t p) noexcept {
     const std::uint32_t i = p >> 12;
     const std::uint32_t fr = p & 0xFFFU;
     const std::uint32_t a = detail::logistic_table.s[i];
