@@ -65,7 +65,7 @@ O2_VARIANTS = {"m0": ["SSRL:q16_16", "SSRL:q4_12"], "m4f": ["SSRL:float", "SSRL:
 # The footprint targets (docs/FOOTPRINT.md, "Against the targets").
 AGENT_RAM_LIMIT = 2048      # bytes, q16_16 SSRL 6x6
 FLASH_LIMIT = 32 * 1024     # bytes, the whole example
-TRIAL_LIMITS = {("m4f", "float"): 4000, ("m0", "q4_12"): 12000}  # instructions per trial
+TRIAL_LIMITS = {("m4f", "float"): 3000, ("m0", "q4_12"): 10000}  # instructions per trial
 
 CALIBRATION_TOLERANCE_TICKS = 1
 # ... or this many instructions, when a tick is one instruction: between the two readings lie
