@@ -160,10 +160,14 @@ TEST_CASE("special values of exp(float)", "[math]") {
 TEST_CASE("in_unit_interval_bits(float) is x >= 0 && x <= 1 for every kind of float", "[math]") {
     // the act() and learn() input check of Cortex-M4F/M7 builds, on the host: a sweep of bit
     // patterns over the whole 32-bit range, and every pattern near the ends of [0, 1]
-    auto same = [](std::uint32_t u) {
+    long checked = 0;
+    long inside = 0;
+    auto same = [&](std::uint32_t u) {
         float x = 0.0f;
         std::memcpy(&x, &u, sizeof x);
         const bool want = x >= 0.0f && x <= 1.0f;
+        ++checked;
+        inside += want ? 1 : 0;
         if (srl::detail::in_unit_interval_bits(x) != want) {
             INFO("bits = " << u);
             CHECK(srl::detail::in_unit_interval_bits(x) == want);
@@ -176,6 +180,15 @@ TEST_CASE("in_unit_interval_bits(float) is x >= 0 && x <= 1 for every kind of fl
             same(base - d);
         }
     }
+    CHECK(checked > 1000000);
+    CHECK(inside > 100000);  // the sweep reaches both verdicts
+    CHECK(srl::detail::in_unit_interval_bits(0.0f));
+    CHECK(srl::detail::in_unit_interval_bits(-0.0f));
+    CHECK(srl::detail::in_unit_interval_bits(1.0f));
+    CHECK_FALSE(srl::detail::in_unit_interval_bits(std::nextafter(1.0f, 2.0f)));
+    CHECK_FALSE(srl::detail::in_unit_interval_bits(-std::numeric_limits<float>::denorm_min()));
+    CHECK_FALSE(srl::detail::in_unit_interval_bits(std::numeric_limits<float>::quiet_NaN()));
+    CHECK_FALSE(srl::detail::in_unit_interval_bits(std::numeric_limits<float>::infinity()));
 }
 
 TEST_CASE("all_finite finds inf and NaN anywhere", "[math]") {
