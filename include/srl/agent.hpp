@@ -75,6 +75,20 @@ template <> struct switch_trial<true> {
     constexpr std::uint64_t switch_at() const noexcept { return trial_; }
     std::uint64_t trial_;
 };
+
+/// N values of T, each set before it is read, held without being zeroed first: an array of
+/// srl::fixed zeroes its elements on construction, stores the compiler does not remove (at -Os on
+/// a Cortex-M0 a memset call, a byte loop there); fixed point keeps the raw integers instead.
+template <class T, std::size_t N, bool = srl::fx::is_fixed<T>::value> struct Scratch {
+    std::array<T, N> v;  // float, double: not zeroed
+    SRL_ALWAYS_INLINE void set(std::size_t i, T x) noexcept { v[i] = x; }
+    SRL_ALWAYS_INLINE T operator[](std::size_t i) const noexcept { return v[i]; }
+};
+template <class T, std::size_t N> struct Scratch<T, N, true> {
+    std::array<typename T::rep, N> raw;
+    SRL_ALWAYS_INLINE void set(std::size_t i, T x) noexcept { raw[i] = x.raw(); }
+    SRL_ALWAYS_INLINE T operator[](std::size_t i) const noexcept { return T::from_raw(raw[i]); }
+};
 }  // namespace detail
 
 template <class T, std::size_t In, std::size_t Hidden, std::size_t Out, Rule R, Noise N>
@@ -186,7 +200,14 @@ public:
     /// action only on success.
     Status act(const state_type& state, action_type& action) noexcept {
         const Status s = forward_now(state);
-        if (s == Status::ok) action = o_;
+        if (s == Status::ok) {
+            if constexpr (narrow) {
+                // element by element: a copy of 16-bit elements is a memcpy call at -Os on a Cortex-M0
+                SRL_UNROLL for (std::size_t j = 0; j < Out; ++j) action[j] = o_[j];
+            } else {
+                action = o_;
+            }
+        }
         return s;
     }
 
@@ -210,7 +231,7 @@ private:
     template <Noise L> Status learn_at(T reward) noexcept {
         if (!params_ok()) return status_ = Status::invalid_params;
         if (!pending_) return status_ = Status::no_action;
-        if (!(reward >= zero() && reward <= one())) return status_ = Status::invalid_reward;
+        if (!detail::in_unit_interval(reward)) return status_ = Status::invalid_reward;
 
         const T delta = reward - r_hat_;  // r_hat from before this trial
 
@@ -219,10 +240,10 @@ private:
         // below the limit: the marks are accumulated as the values are stored); fixed point
         // saturates, so it has one bank and updates in place (each value is read before it is
         // overwritten).
-        const unsigned next = guarded ? bank_ ^ 1U : bank_;
-        const W* const w = w_[bank_].data();
-        const T* const v = v_[bank_].data();
-        const T* const sigma = sigma_[bank_].data();
+        const unsigned next = guarded ? bank_ ^ 1U : 0U;
+        const W* const w = w_[bank()].data();
+        const T* const v = v_[bank()].data();
+        const T* const sigma = sigma_[bank()].data();
         W* const w_next = w_[next].data();
         T* const v_next = v_[next].data();
         T* const sigma_next = sigma_[next].data();
@@ -235,8 +256,10 @@ private:
         //   eq. 3 (weight_y): dw_kj = delta y_k eps_*;  eq. 2: dw_kj = delta eps_*
         //   backprop: back_k = sum_j dw_kj w_kj (each sum in j order)
         //   w_kj += eta_w dw_kj
-        Buffer<Hidden> delta_y;  // delta y_k (weight_y) or delta, formed once per k (each written before it is read)
-        for (std::size_t k = 0; k < Hidden; ++k) delta_y[k] = has(R, Rule::weight_y) ? delta * y_[k] : delta;
+        // delta y_k (weight_y) or delta, formed once per k; y_k in [0, 1] (a logistic output), so
+        // mul_unit: the product delta y_k without a saturation test, which could not fire
+        detail::Scratch<T, Hidden> delta_y;
+        for (std::size_t k = 0; k < Hidden; ++k) delta_y.set(k, has(R, Rule::weight_y) ? mul_unit(y_[k], delta) : delta);
         Buffer<Hidden> back{};
         for (std::size_t j = 0; j < Out; ++j) {
             SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) {
@@ -252,10 +275,11 @@ private:
             }
         }
         // dv_ik = back_k y_k (1 - y_k) x_i (no lambda, no 1/H: as the authors' code);  v_ik += eta_v dv_ik
-        for (std::size_t k = 0; k < Hidden; ++k) back[k] = mul_unit(one() - y_[k], mul_unit(y_[k], back[k]));
+        for (std::size_t k = 0; k < Hidden; ++k) back[k] = mul_unit(minus_nonneg(one(), y_[k]), mul_unit(y_[k], back[k]));
+        const Buffer<fan_in> x = x_;  // a local: a store to v cannot then force a reload of x
         for (std::size_t k = 0; k < Hidden; ++k) {
             SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
-                v_next[k * fan_in + i] = tr::mul_add(v[k * fan_in + i], eta_v, mul_unit(x_[i], back[k]), dither_);
+                v_next[k * fan_in + i] = tr::mul_add(v[k * fan_in + i], eta_v, mul_unit(x[i], back[k]), dither_);
                 mark(marks, v_next[k * fan_in + i]);
             }
         }
@@ -272,9 +296,9 @@ private:
         }
         constexpr std::size_t rows = L == Noise::synapse ? Out : count_at(L);  // s = row * cols + col
         constexpr std::size_t cols = L == Noise::synapse ? Hidden : 1;
-        Buffer<cols> eta_delta_y;  // gain_y: eta_s delta y*, y* = y_k (synapse) or mean_k y_k (each written before it is read)
+        detail::Scratch<T, cols> eta_delta_y;  // gain_y: eta_s delta y*, y* = y_k (synapse) or mean_k y_k
         if constexpr (has(R, Rule::gain_y)) {
-            for (std::size_t col = 0; col < cols; ++col) eta_delta_y[col] = eta_delta * (L == Noise::synapse ? y_[col] : y_mean);
+            for (std::size_t col = 0; col < cols; ++col) eta_delta_y.set(col, mul_unit(L == Noise::synapse ? y_[col] : y_mean, eta_delta));
         }
         for (std::size_t row = 0; row < rows; ++row) {
             SRL_UNROLL for (std::size_t col = 0; col < cols; ++col) {
@@ -627,6 +651,21 @@ private:
     }
 
     bool params_ok() const noexcept { return status_ != Status::invalid_params; }
+    /// bank_, known to be 0 at compile time for a type with one bank (fixed point).
+    unsigned bank() const noexcept { return guarded ? bank_ : 0U; }
+
+    /// The forward sums' start: 0, or -0 for float and double, which leaves any first term t as it
+    /// is (-0 + t = t for every t; +0 + t is +0 for t = -0), so that the first product is a multiply
+    /// rather than a multiply-add. The sums differ only when every term is a zero (-0 instead of
+    /// +0), and the logistic is the same there: e^(+0) and e^(-0) are both exactly 1 (math::exp's
+    /// reduction gives r = +0 for both).
+    static constexpr Sum sum_start() noexcept {
+        if constexpr (std::is_floating_point_v<Sum>) {
+            return -Sum{};
+        } else {
+            return Sum{};
+        }
+    }
 
     // T as a term of a sum, and a sum of n terms divided by n back in T.
     SRL_ALWAYS_INLINE static Sum widen(T x) noexcept {
@@ -684,7 +723,7 @@ private:
     /// A hybrid's switch: every synapse kj inherits sigma_j (unit) or sigma (network). In
     /// place, from the last synapse down, so that no sigma is overwritten before it is read.
     void spread_sigma() noexcept {
-        T* const sigma = sigma_[bank_].data();
+        T* const sigma = sigma_[bank()].data();
         for (std::size_t j = Out; j-- > 0;) {
             const T inherited = sigma[sigma_index_at<first_level>(j, 0)];
             for (std::size_t k = Hidden; k-- > 0;) sigma[j * Hidden + k] = inherited;
@@ -700,16 +739,16 @@ private:
     }
     template <Noise L> Status forward(const state_type& state) noexcept {
         if (!params_ok()) return status_ = Status::invalid_params;
-        for (const T& value : state) {
-            if (!(value >= zero() && value <= one())) return status_ = Status::invalid_state;
+        SRL_UNROLL for (std::size_t i = 0; i < In; ++i) {
+            if (!detail::in_unit_interval(state[i])) return status_ = Status::invalid_state;
         }
-        for (std::size_t i = 0; i < In; ++i) x_[i] = state[i];
+        SRL_UNROLL for (std::size_t i = 0; i < In; ++i) x_[i] = state[i];
         x_[In] = one();  // the bias input, last
-        const T* const v = v_[bank_].data();  // read once: a call on a slow path would force reloads
-        const W* const w = w_[bank_].data();
+        const T* const v = v_[bank()].data();  // read once: a call on a slow path would force reloads
+        const W* const w = w_[bank()].data();
         // hidden layer: net_k = (sum_i v_ik x_i) / I, y_k = logistic(lambda net_k)
         for (std::size_t k = 0; k < Hidden; ++k) {
-            Sum sum{};
+            Sum sum = sum_start();
             SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
                 sum += hidden_term(x_[i], v[k * fan_in + i]);
             }
@@ -717,7 +756,7 @@ private:
         }
         // eq. 1: net_j = (sum_k y_k (w_kj + eps_*)) / H, o_j = logistic(lambda net_j)
         for (std::size_t j = 0; j < Out; ++j) {
-            Sum sum{};
+            Sum sum = sum_start();
             SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) {
                 sum += output_term(y_[k], w[j * Hidden + k], eps_[sigma_index_at<L>(j, k)]);
             }
@@ -734,9 +773,16 @@ private:
     }
 
     template <Noise L> void draw_noise() noexcept {
-        Xoshiro128ss g = noise_rng_;  // a local copy the compiler can keep in registers
-        const T* const sigma = sigma_[bank_].data();
-        for (std::size_t s = 0; s < count_at(L); ++s) eps_[s] = sigma[s] * tr::standard_normal(g);
+        Xoshiro128ss g = noise_rng_.copy();  // a local copy the compiler can keep in registers
+        const T* const sigma = sigma_[bank()].data();
+        // two draws per iteration (in index order): half the loop's own instructions
+        constexpr std::size_t count = count_at(L);
+        std::size_t s = 0;
+        for (; s + 1 < count; s += 2) {
+            eps_[s] = sigma[s] * tr::standard_normal(g);
+            eps_[s + 1] = sigma[s + 1] * tr::standard_normal(g);
+        }
+        if (count % 2 != 0) eps_[count - 1] = sigma[count - 1] * tr::standard_normal(g);
         noise_rng_ = g;
     }
 

@@ -49,18 +49,25 @@ public:
     /// Always inlined (a dozen instructions), so a caller's local copy of the generator
     /// can keep its four state words in registers.
     SRL_ALWAYS_INLINE constexpr result_type next() noexcept {
-        const std::uint32_t result = rotl(s_[1] * 5U, 7) * 9U;
-        const std::uint32_t t = s_[1] << 9;
-        s_[2] ^= s_[0];
-        s_[3] ^= s_[1];
-        s_[1] ^= s_[2];
-        s_[0] ^= s_[3];
-        s_[2] ^= t;
-        s_[3] = rotl(s_[3], 11);
+        // the reference's steps (t = s1 << 9; s2 ^= s0; s3 ^= s1; s1 ^= s2; s0 ^= s3; s2 ^= t;
+        // s3 = rotl(s3, 11)) with the intermediate words named: the new s2 is one exclusive or
+        // with a shifted operand on Arm
+        const std::uint32_t s1 = s_[1];
+        const std::uint32_t result = rotl(s1 * 5U, 7) * 9U;
+        const std::uint32_t a = s_[2] ^ s_[0];
+        const std::uint32_t b = s_[3] ^ s1;
+        s_[2] = a ^ (s1 << 9);
+        s_[1] = s1 ^ a;
+        s_[0] ^= b;
+        s_[3] = rotl(b, 11);
         return result;
     }
 
     constexpr result_type operator()() noexcept { return next(); }
+
+    /// A copy, made word by word: a plain copy of the object is a memcpy call at -Os on a
+    /// Cortex-M0, where a caller wants the words in registers.
+    SRL_ALWAYS_INLINE constexpr Xoshiro128ss copy() const noexcept { return Xoshiro128ss(Words{}, s_[0], s_[1], s_[2], s_[3]); }
 
     /// The raw state, for tests and checkpoints.
     constexpr std::uint32_t state(unsigned i) const noexcept { return s_[i & 3U]; }
@@ -80,6 +87,9 @@ public:
     }
 
 private:
+    struct Words {};
+    constexpr Xoshiro128ss(Words, std::uint32_t s0, std::uint32_t s1, std::uint32_t s2, std::uint32_t s3) noexcept
+        : s_{s0, s1, s2, s3} {}
     static constexpr std::uint32_t rotl(std::uint32_t x, int k) noexcept {
         return (x << k) | (x >> (32 - k));
     }

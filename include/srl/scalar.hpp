@@ -68,6 +68,26 @@ SRL_ALWAYS_INLINE constexpr F abs(F x) noexcept {
 
 namespace detail {
 
+/// x >= 0 && x <= 1 for a float, on its bits: the values in [+0, 1] are exactly the bit patterns
+/// from 0 to those of 1.0, and -0 (which compares equal to 0) is the sign bit alone; every other
+/// pattern is negative, above 1, an infinity or a NaN.
+SRL_ALWAYS_INLINE bool in_unit_interval_bits(float x) noexcept {
+    std::uint32_t u = 0;
+    std::memcpy(&u, &x, sizeof u);
+    return u <= 0x3F800000U || u == 0x80000000U;
+}
+
+/// x >= 0 && x <= 1 (false for NaN), for a state input or a reward. float on a target with a
+/// scalar FPU (Cortex-M4F/M7, as finite_marks below) tests the bits (in_unit_interval_bits): one
+/// or two integer compares instead of two floating-point compares, each with a move of the flags.
+template <class T> SRL_ALWAYS_INLINE bool in_unit_interval(const T& x) noexcept {
+#if defined(__ARM_FP) && !defined(__ARM_NEON) && !defined(__aarch64__)
+    if constexpr (std::is_same_v<T, float> && (__ARM_FP & 4) != 0) return in_unit_interval_bits(x);
+#endif
+    constexpr T one = scalar_traits<T>::from_double(1.0);
+    return x >= T{} && x <= one;
+}
+
 /// The range in which the Agent keeps the learned values of a floating type, so that act()
 /// and learn() stay finite (docs/RELIABILITY.md, "The range of the learned values"): the
 /// squares of every w, v and sigma (in that order, each in index order) added in F to an
@@ -249,7 +269,7 @@ template <class F> struct floating_traits {
     static constexpr F from_double(double x) noexcept { return static_cast<F>(x); }
     static constexpr double to_double(F x) noexcept { return static_cast<double>(x); }
     static constexpr bool is_finite(F x) noexcept { return math::is_finite(x); }
-    static constexpr F logistic(F z) noexcept { return F(1) / (F(1) + math::exp(-z)); }
+    SRL_SIZE_INLINE static constexpr F logistic(F z) noexcept { return F(1) / (F(1) + math::exp(-z)); }
     static constexpr F uniform01(std::uint32_t bits) noexcept {
         return static_cast<F>(bits >> 8) * F(1.0 / 16777216.0);  // 24 bits: exact in float and double
     }

@@ -126,7 +126,7 @@ inline constexpr LogisticTable logistic_table{};
 
 /// sigma(z) - 1/2 in Q.29 for z = p / 2^18 in [0, 12) (p < 12 * 2^18): linear
 /// interpolation in the table; 32-bit arithmetic only.
-constexpr std::uint32_t logistic_half_q29(std::uint32_t p) noexcept {
+SRL_SIZE_INLINE constexpr std::uint32_t logistic_half_q29(std::uint32_t p) noexcept {
     const std::uint32_t i = p >> 12;
     const std::uint32_t fr = p & 0xFFFU;
     const std::uint32_t a = detail::logistic_table.s[i];
@@ -181,8 +181,14 @@ SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> div_count(fixed<Rep, F, O, R> x,
     constexpr int k = std::numeric_limits<Rep>::digits + 1;            // 32 for int32_t, 16 for int16_t
     const auto r = static_cast<W>(qmath::reciprocal<UW>(n, k));        // <= 2^digits
     if constexpr (sizeof(Rep) == 4 && SRL_NO_LONG_MULTIPLY) {
-        // no 64-bit multiply instruction: on words (r < 2^31 for n >= 3; n == 2 is r = 2^31)
-        if (n != 2U) return T::from_raw(detail::fx::mul_shr_words<O, R, k>(x.raw(), static_cast<std::int32_t>(r)));
+        // no 64-bit multiply instruction: on words (r < 2^31 for n >= 3; n == 2 is r = 2^31), in
+        // 16-bit digits without carries where r allows it (it folds for a constant n)
+        if (n != 2U) {
+            if (detail::fx::mul_shr32_digits_fit(static_cast<std::uint32_t>(r))) {
+                return T::from_raw(detail::fx::mul_shr32_digits<R>(x.raw(), static_cast<std::uint32_t>(r)));
+            }
+            return T::from_raw(detail::fx::mul_shr_words<O, R, k>(x.raw(), static_cast<std::int32_t>(r)));
+        }
     }
     const auto p = static_cast<W>(static_cast<W>(x.raw()) * r);        // |p| <= 2^(2 digits)
     return T::from_raw(detail::fx::narrow<O, Rep>(detail::fx::shr_round<R>(p, k)));
@@ -192,7 +198,7 @@ SRL_ALWAYS_INLINE constexpr fixed<Rep, F, O, R> div_count(fixed<Rep, F, O, R> x,
 /// sigma(|z|) from a 769-entry table with linear interpolation (step 1/64 on [0, 12],
 /// 1 beyond), sigma(-z) = 1 - sigma(z). 32-bit integer arithmetic only.
 template <class Rep, int F, class O, class R>
-constexpr fixed<Rep, F, O, R> logistic(fixed<Rep, F, O, R> z) noexcept {
+SRL_SIZE_INLINE constexpr fixed<Rep, F, O, R> logistic(fixed<Rep, F, O, R> z) noexcept {
     static_assert(F >= 1, "srl::logistic(fixed): needs at least one fraction bit (sigma(0) = 1/2)");
     using T = fixed<Rep, F, O, R>;
     using W = detail::fx::wide_t<Rep>;  // 32 bits for 16-bit formats
