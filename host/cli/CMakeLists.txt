@@ -5,7 +5,8 @@ add_executable(srl_cli
   cmd_dataset.cpp
   cmd_replicate.cpp
   cmd_accuracy.cpp
-  lock.cpp)
+  lock.cpp
+  run_common.cpp)
 set_target_properties(srl_cli PROPERTIES OUTPUT_NAME srl)
 target_link_libraries(srl_cli PRIVATE srl::srl srl_host_data srl_host_experiment CLI11::CLI11
   nlohmann_json::nlohmann_json Threads::Threads srl_warnings)

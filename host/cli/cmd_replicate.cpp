@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "lock.hpp"
 #include "options.hpp"
+#include "run_common.hpp"
 
 #include <srl/host/experiment.hpp>
 #include <srl/host/files.hpp>
@@ -19,33 +20,19 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include <atomic>
-#include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <new>
 #include <optional>
-#include <spawn.h>
 #include <string>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
-#ifndef SRL_SOURCE_DIR
-#define SRL_SOURCE_DIR ""
-#endif
 #ifndef SRL_GIT_REVISION
 #define SRL_GIT_REVISION ""
 #endif
-
-extern char** environ;
 
 namespace srl::cli {
 namespace {
@@ -59,52 +46,10 @@ using host::TaskResult;
 // The limits of the options, as --help and docs/REPLICATION.md state them.
 constexpr std::uint64_t max_runs = 100000;
 constexpr std::uint64_t min_trials = 2, max_trials = 100000000;
-constexpr std::uint64_t max_threads = 1024;
-constexpr std::size_t max_manifest_bytes = 16 << 20;
 
-// ---------------------------------------------------------------- Ctrl-C
-// The first Ctrl-C asks the workers to stop after their running tasks; the second ends the
-// process at once (write and _exit only: async-signal-safe). Every part on disk stays valid
-// either way: each is renamed into place whole.
-std::atomic<int> sigint_count{0};
-char stop_message[1024];
-std::size_t stop_message_size = 0;
-static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free counter");
-
-extern "C" void on_sigint(int) {
-    if (sigint_count.fetch_add(1) >= 1) {
-        [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, stop_message, stop_message_size);
-        ::_exit(exit_interrupted);
-    }
-}
-
-class SigintScope {
-public:
-    explicit SigintScope(const std::string& message) {
-        stop_message_size = message.copy(stop_message, sizeof stop_message);
-        sigint_count = 0;
-        struct sigaction sa{};
-        sa.sa_handler = on_sigint;
-        sigemptyset(&sa.sa_mask);
-        ::sigaction(SIGINT, &sa, &previous_);
-    }
-    ~SigintScope() { ::sigaction(SIGINT, &previous_, nullptr); }
-    SigintScope(const SigintScope&) = delete;
-    SigintScope& operator=(const SigintScope&) = delete;
-
-private:
-    struct sigaction previous_{};
-};
-
-// ---------------------------------------------------------------- helpers
-std::string utc_now() {
-    const std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
+// The report of an srl replicate folder.
+constexpr ReportScript replicate_report{"report.py", "SRL_REPORT_SCRIPT", "the report (table1.md, stats.md, figures)",
+                                        "runs.csv, curves.csv and manifest.json"};
 
 struct ReplicateOptions {
     std::size_t runs = 50;
@@ -118,208 +63,13 @@ struct ReplicateOptions {
     bool no_figures = false;
 };
 
-// "I/N": two plain decimal numbers, N >= 1 and I < N.
-bool parse_shard(const std::string& text, std::size_t& index, std::size_t& count, std::string& error) {
-    const auto slash = text.find('/');
-    std::uint64_t i = 0, n = 0;
-    if (slash == std::string::npos || !parse_u64(std::string_view(text).substr(0, slash), i) ||
-        !parse_u64(std::string_view(text).substr(slash + 1), n) || n > max_threads * 1000) {
-        error = "--shard '" + text + "': expected I/N with whole numbers (digits only), N at most " +
-                std::to_string(max_threads * 1000) + ", e.g. 0/4";
-        return false;
-    }
-    if (n == 0 || i >= n) {
-        error = "--shard '" + text + "': need N >= 1 and 0 <= I < N";
-        return false;
-    }
-    index = static_cast<std::size_t>(i);
-    count = static_cast<std::size_t>(n);
-    return true;
-}
-
 std::string task_label(const TaskId& t) {
     return std::string(host::to_string(t.dataset.arm)) + " " + std::string(host::to_string(t.dataset.shape)) +
            " run " + std::to_string(t.run);
 }
 
-class Progress {
-public:
-    Progress(std::size_t total, std::size_t already, std::size_t trials_per_task)
-        : total_(total), already_(already), trials_(trials_per_task), tty_(isatty(STDERR_FILENO) != 0),
-          start_(std::chrono::steady_clock::now()) {}
-    void show(std::size_t done, bool final = false) const {
-        if (!tty_) return;
-        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        const std::size_t fresh = done - already_;
-        const double rate = secs > 0 ? static_cast<double>(fresh * trials_ * srl::learner_count) / secs : 0.0;
-        const double left = fresh > 0 ? secs / static_cast<double>(fresh) * static_cast<double>(total_ - done) : 0.0;
-        const int width = 30;
-        const int filled = total_ ? static_cast<int>(width * done / total_) : width;
-        std::string bar(static_cast<std::size_t>(filled), '#');
-        bar.resize(static_cast<std::size_t>(width), '.');
-        std::fprintf(stderr, "\r[%s] %zu/%zu runs  %.2f M trials/s  %s %.0f s   ", bar.c_str(), done, total_,
-                     rate / 1e6, final ? "took" : "left", final ? secs : left);
-        if (final) std::fprintf(stderr, "\n");
-        std::fflush(stderr);
-    }
-    void end_line() const {
-        if (tty_) std::fprintf(stderr, "\n");
-    }
-
-private:
-    std::size_t total_, already_, trials_;
-    bool tty_;
-    std::chrono::steady_clock::time_point start_;
-};
-
-fs::path report_script() {
-    if (const char* env = std::getenv("SRL_REPORT_SCRIPT")) return env;
-    const fs::path in_source = fs::path(SRL_SOURCE_DIR) / "host" / "experiment" / "report.py";
-    std::error_code ec;
-    if (!std::string(SRL_SOURCE_DIR).empty() && fs::exists(in_source, ec)) return in_source;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    return exe.parent_path().parent_path() / "share" / "srl" / "report.py";
-}
-
-std::string python_interpreter() {
-    const char* env = std::getenv("SRL_PYTHON");
-    return env != nullptr && *env != '\0' ? env : "/usr/bin/python3";
-}
-
-// Runs the report on `dir`: exit_ok, or exit_failure after an error line and a one-line hint.
-int run_report(const char* tool, const fs::path& dir, bool figures) {
-    const fs::path script = report_script();
-    const std::string python = python_interpreter();
-    const std::string redraw = python + " " + script.string() + " " + dir.string();
-    auto hint = [&] {
-        std::cerr << tool << ": hint: runs.csv, curves.csv and manifest.json are complete; draw the report later with `"
-                  << redraw << "` (Python 3 with numpy, scipy and matplotlib; SRL_PYTHON names the interpreter), "
-                  << "or pass --no-report\n";
-    };
-    std::error_code ec;
-    if (!fs::exists(script, ec)) {
-        std::cerr << tool << ": error: the report script '" << script.string()
-                  << "' is missing (set SRL_REPORT_SCRIPT, or pass --no-report)\n";
-        return exit_failure;
-    }
-    std::vector<std::string> args = {python, script.string(), dir.string()};
-    if (!figures) args.emplace_back("--no-figures");
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    std::cout.flush();
-    std::fflush(stdout);
-    pid_t pid = 0;
-    const int spawn = ::posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
-    if (spawn != 0) {
-        std::cerr << tool << ": error: cannot run the report's interpreter '" << python
-                  << "' (SRL_PYTHON): " << host::describe_errno(spawn) << '\n';
-        hint();
-        return exit_failure;
-    }
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) {
-            status = -1;
-            break;
-        }
-    }
-    if (status == 0) return exit_ok;
-    const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
-                            : WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
-                                                  : "unknown status";
-    std::cerr << tool << ": error: the report (table1.md, stats.md, figures) failed (" << python << ", " << how
-              << ")\n";
-    hint();
-    return exit_failure;
-}
-
 json config_json(const ExperimentConfig& c, std::size_t runs) {
     return json{{"trials", c.trials}, {"seed", c.seed}, {"scalar", c.scalar}, {"runs", runs}};
-}
-
-// ---------------------------------------------------------------- manifest.json
-// "outputs": {"runs.csv": {"bytes": N, "sha256": "..."}, ...}: the files the manifest vouches for.
-bool describe_output(const fs::path& file, json& entry, std::string& error) {
-    std::string hex;
-    std::uint64_t bytes = 0;
-    if (!host::sha256_file(file.string(), hex, bytes, &error)) return false;
-    entry = json{{"bytes", bytes}, {"sha256", hex}};
-    return true;
-}
-
-// The outputs listed in `manifest` that are missing or differ from their checksum.
-std::vector<std::string> mismatched_outputs(const fs::path& dir, const json& manifest) {
-    std::vector<std::string> bad;
-    if (!manifest.is_object() || !manifest.contains("outputs") || !manifest["outputs"].is_object()) return bad;
-    for (const auto& [name, expected] : manifest["outputs"].items()) {
-        json actual;
-        std::string why;
-        if (name.find('/') != std::string::npos || !describe_output(dir / name, actual, why) ||
-            !expected.is_object() || expected.value("sha256", "") != actual["sha256"])
-            bad.push_back((dir / name).string());
-    }
-    return bad;
-}
-
-std::optional<json> read_manifest(const fs::path& path, std::string& error, bool& missing) {
-    const host::ReadFileResult r = host::read_file(path.string(), max_manifest_bytes);
-    missing = !r.content && r.failure == host::ReadFailure::missing;
-    if (!r.content) {
-        error = r.error;
-        return std::nullopt;
-    }
-    try {
-        return json::parse(*r.content);
-    } catch (const json::exception& e) {
-        error = "'" + path.string() + "': not valid JSON: " + e.what();
-        return std::nullopt;
-    }
-}
-
-// Before writing into `out`: an earlier manifest.json is checked against its outputs (a
-// mismatch is reported; the files are written again below) and removed, so that until this
-// command has finished nothing in the folder claims to be complete.
-bool retire_manifest(const char* tool, const fs::path& out) {
-    const fs::path path = out / "manifest.json";
-    std::string error;
-    bool missing = false;
-    const std::optional<json> old = read_manifest(path, error, missing);
-    if (missing) return true;
-    if (old) {
-        for (const std::string& f : mismatched_outputs(out, *old))
-            std::cerr << tool << ": note: '" << f
-                      << "' does not match its SHA-256 in manifest.json (changed or damaged since it was written)\n";
-    }
-    if (::unlink(path.c_str()) != 0 && errno != ENOENT) {
-        std::cerr << tool << ": error: cannot remove the old '" << path.string() << "': " << host::describe_errno(errno)
-                  << '\n';
-        return false;
-    }
-    if (!host::sync_directory(out.string(), &error)) {
-        std::cerr << tool << ": error: " << error << '\n';
-        return false;
-    }
-    return true;
-}
-
-// Creates `dir` and locks it for `tool`, removing the temporary files an interrupted writer left.
-bool prepare_output(const char* tool, const fs::path& dir, DirLock& lock) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir, ec)) {
-        std::cerr << tool << ": error: cannot create the folder '" << dir.string()
-                  << "': " << (ec ? host::describe_errno(ec.value()) : std::string("a file has that name")) << '\n';
-        return false;
-    }
-    std::string error, note;
-    if (!lock.acquire(dir.string(), tool, &error, &note)) {
-        std::cerr << tool << ": error: " << error << '\n';
-        return false;
-    }
-    if (!note.empty()) std::cerr << tool << ": note: " << note << '\n';
-    host::remove_temporaries(dir.string());
-    return true;
 }
 
 // Writes runs.csv, curves.csv and run_curves.csv from a complete grid, then manifest.json (with their SHA-256),
@@ -352,7 +102,7 @@ int finalize(const char* tool, const fs::path& out, const ExperimentConfig& conf
         std::cerr << tool << ": error: " << error << '\n';
         return exit_failure;
     }
-    return report ? run_report(tool, out, figures) : exit_ok;
+    return report ? run_report(tool, replicate_report, out, figures) : exit_ok;
 }
 
 // What load_parts found.
@@ -416,15 +166,7 @@ int run_replicate(const ReplicateOptions& o) {
     const fs::path parts = out / "parts";
     DirLock lock;
     if (!prepare_output(tool, out, lock)) return exit_failure;
-    std::error_code ec;
-    fs::create_directories(parts, ec);
-    if (ec) {
-        std::cerr << tool << ": error: cannot create the folder '" << parts.string()
-                  << "': " << host::describe_errno(ec.value()) << '\n';
-        return exit_failure;
-    }
-    host::remove_temporaries(parts.string());
-    if (!retire_manifest(tool, out)) return exit_failure;
+    if (!prepare_parts(tool, parts) || !retire_manifest(tool, out)) return exit_failure;
 
     const ExperimentConfig config{o.trials, o.seed, o.scalar};
     const std::uint64_t hash = host::config_hash(config);
@@ -465,48 +207,12 @@ int run_replicate(const ReplicateOptions& o) {
         },
         [&](std::size_t n) { return task_label(mine[todo[n]]); });
 
-    const std::string stopped = std::string("\n") + tool + ": stopped at once: the runs completed so far are kept in " +
-                                parts.string() + "; run the same command again to resume\n";
-    const auto t0 = std::chrono::steady_clock::now();
-    std::size_t started_threads = 0;
-    bool told = false;
-    {  // Ctrl-C is ours while the workers run
-        SigintScope sigint(stopped);
-        if (!todo.empty()) {
-            std::string note;
-            started_threads = pool.start(threads, &note);
-            if (!note.empty()) std::cerr << tool << ": note: " << note << '\n';
-        }
-        Progress progress(mine.size(), already, o.trials);
-        auto last_shown = std::chrono::steady_clock::now() - std::chrono::seconds(1);
-        while (!pool.finished()) {
-            if (writer.failed()) pool.stop();
-            if (sigint_count > 0 && !told) {
-                told = true;
-                pool.stop();
-                std::string running;
-                const std::vector<std::size_t> now = pool.running();
-                for (const std::size_t n : now) running += (running.empty() ? "" : ", ") + task_label(mine[todo[n]]);
-                progress.end_line();
-                std::cerr << tool << ": interrupted: waiting for "
-                          << (now.empty() ? std::string("the workers to stop")
-                                          : "the " + std::to_string(now.size()) + " running run" +
-                                                (now.size() == 1 ? "" : "s") + " to finish (" + running + ")")
-                          << "; press Ctrl-C again to stop at once (their work is lost, the "
-                          << already + pool.done() << " completed runs are kept)" << std::endl;
-            }
-            if (!told && std::chrono::steady_clock::now() - last_shown >= std::chrono::milliseconds(250)) {
-                progress.show(already + pool.done());
-                last_shown = std::chrono::steady_clock::now();
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        }
-        pool.join();
-        writer.finish();  // every computed run's part is on the disk, or the writer has failed
-    }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const PoolRun ran = run_pool(tool, pool, writer, threads, todo.size(), mine.size(), already,
+                                 o.trials * srl::learner_count, parts.string(),
+                                 [&](std::size_t n) { return task_label(mine[todo[n]]); });
+    const double wall = ran.wall_seconds;
+    const std::size_t started_threads = ran.threads_started;
     const std::size_t done = already + writer.written();
-    if (!told) Progress(mine.size(), already, o.trials).show(done, true);
 
     if (writer.failed() || pool.failed()) {
         std::cerr << tool << ": error: " << (writer.failed() ? writer.error() : pool.error()) << "; the " << done

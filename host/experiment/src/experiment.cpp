@@ -98,22 +98,24 @@ std::vector<std::string> scalar_names() {
 
 bool is_scalar(std::string_view name) noexcept { return find_scalar(name) != nullptr; }
 
+std::uint64_t agent_seed(std::uint64_t seed, DataSetId dataset, std::size_t run) noexcept {
+    SplitMix64 mix(stream_seed(seed, dataset.arm, dataset.shape, run) ^ 0x5EEDA6E7C0FFEE01ULL);
+    return mix.next();
+}
+
 std::optional<TaskResult> run_task(const ExperimentConfig& config, DataSetId dataset, std::size_t run,
                                    std::string* error) {
     TaskResult result;
     result.dataset = dataset;
     result.run = run;
     const Dataset data = generate(dataset.arm, dataset.shape, config.trials, config.seed, run);
-    // The agents' seed: derived from the data stream of this (data set, run), the same for every learner.
-    SplitMix64 mix(stream_seed(config.seed, dataset.arm, dataset.shape, run) ^ 0x5EEDA6E7C0FFEE01ULL);
-    const std::uint64_t agent_seed = mix.next();
     std::string why;
     const ScalarEntry* scalar = find_scalar(config.scalar);
     if (scalar == nullptr) {
         if (error) *error = "unknown scalar type '" + config.scalar + "'";
         return std::nullopt;
     }
-    const bool ok = scalar->run(data, agent_seed, result, &why);
+    const bool ok = scalar->run(data, agent_seed(config.seed, dataset, run), result, &why);
     if (!ok) {
         if (error)
             *error = std::string(to_string(dataset.arm)) + " " + std::string(to_string(dataset.shape)) + " run " +

@@ -3,11 +3,14 @@
 // be resumed or merged without recomputing anything. Little-endian, versioned,
 // with an FNV-1a checksum over everything before it; written atomically and durably
 // (write_file_atomic). The configuration hash covers the source hash, so parts of other code
-// are never reused.
+// are never reused. The envelope (magic, checksum, the checked read) is shared with the
+// studies' parts (part_bytes.hpp).
 //
 //   "SRLPART1" | u64 config hash | u8 arm | u8 shape | u32 run | u32 trials | u32 learners
 //   | learners x 3 windows x (f64 mean, f64 sd) | learners x trials x u32 reward | u64 checksum
 #include <srl/host/experiment.hpp>
+
+#include "part_bytes.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -16,9 +19,7 @@
 #include <sys/stat.h>
 
 namespace srl::host {
-namespace {
-
-constexpr char magic[8] = {'S', 'R', 'L', 'P', 'A', 'R', 'T', '1'};
+namespace detail {
 
 std::uint64_t fnv1a(const std::string& bytes, std::size_t n) {
     std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -29,36 +30,45 @@ std::uint64_t fnv1a(const std::string& bytes, std::size_t n) {
     return h;
 }
 
-void put(std::string& out, std::uint64_t v, int bytes) {
-    for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFFU));
-}
-void put_f64(std::string& out, double d) {
-    std::uint64_t u;
-    std::memcpy(&u, &d, sizeof u);
-    put(out, u, 8);
+PartBytes read_part_bytes(const std::string& path, std::string_view magic, std::uint64_t expected) {
+    PartBytes out;
+    auto fail = [&](PartState state, const std::string& why) {
+        out.state = state;
+        out.error = "'" + path + "': " + why;
+        return out;
+    };
+    struct stat st{};
+    if (::stat(path.c_str(), &st) != 0) {
+        if (errno == ENOENT) return fail(PartState::missing, "missing");
+        return fail(PartState::blocked, "cannot read it: " + describe_errno(errno));
+    }
+    if (!S_ISREG(st.st_mode))
+        return fail(PartState::blocked, std::string(S_ISDIR(st.st_mode) ? "a folder" : "not a regular file") +
+                                            " has the name of a part file; remove it");
+    if (static_cast<std::uint64_t>(st.st_size) != expected)
+        return fail(PartState::invalid, "wrong size (" + std::to_string(st.st_size) + " bytes, expected " +
+                                            std::to_string(expected) + "): truncated or from another configuration");
+    ReadFileResult file = read_file(path, static_cast<std::size_t>(expected));
+    if (!file.content) {
+        return fail(file.failure == ReadFailure::missing ? PartState::missing : PartState::invalid, file.reason);
+    }
+    if (file.content->size() != expected)
+        return fail(PartState::invalid, "wrong size (" + std::to_string(file.content->size()) + " bytes, expected " +
+                                            std::to_string(expected) + "): changed while read");
+    if (magic.size() != 8 || file.content->compare(0, 8, magic) != 0) return fail(PartState::invalid, "not an srl part file");
+    out.bytes = std::move(*file.content);
+    out.state = PartState::ok;
+    return out;
 }
 
-class Reader {
-public:
-    explicit Reader(const std::string& b) : bytes_(b) {}
-    bool get(std::uint64_t& v, int n) {
-        if (pos_ + static_cast<std::size_t>(n) > bytes_.size()) return false;
-        v = 0;
-        for (int i = 0; i < n; ++i) v |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes_[pos_++])) << (8 * i);
-        return true;
-    }
-    bool get_f64(double& d) {
-        std::uint64_t u = 0;
-        if (!get(u, 8)) return false;
-        std::memcpy(&d, &u, sizeof d);
-        return true;
-    }
-    std::size_t pos() const { return pos_; }
+}  // namespace detail
 
-private:
-    const std::string& bytes_;
-    std::size_t pos_ = 8;  // after the magic
-};
+namespace {
+
+constexpr std::string_view magic = "SRLPART1";
+using detail::put;
+using detail::put_f64;
+using detail::Reader;
 
 }  // namespace
 
@@ -73,7 +83,7 @@ std::uint64_t part_size(std::size_t trials) noexcept {
 }
 
 std::string encode_part(std::uint64_t hash, const TaskResult& r) {
-    std::string b(magic, sizeof magic);
+    std::string b(magic);
     const std::size_t trials = r.learners[0].rewards.size();
     b.reserve(static_cast<std::size_t>(part_size(trials)));
     put(b, hash, 8);
@@ -89,7 +99,7 @@ std::string encode_part(std::uint64_t hash, const TaskResult& r) {
         }
     for (const LearnerResult& l : r.learners)
         for (std::size_t t = 0; t < trials; ++t) put(b, t < l.rewards.size() ? l.rewards[t] : 0U, 4);
-    put(b, fnv1a(b, b.size()), 8);
+    detail::seal(b);
     return b;
 }
 
@@ -110,29 +120,15 @@ PartRead read_part(const std::string& path, std::uint64_t hash, std::size_t tria
         out.error = "'" + path + "': " + why;
         return out;
     };
-    const std::uint64_t expected = part_size(trials);
-    struct stat st{};
-    if (::stat(path.c_str(), &st) != 0) {
-        if (errno == ENOENT) return fail(PartState::missing, "missing");
-        return fail(PartState::blocked, "cannot read it: " + describe_errno(errno));
+    detail::PartBytes file = detail::read_part_bytes(path, magic, part_size(trials));
+    if (file.state != PartState::ok) {
+        out.state = file.state;
+        out.error = std::move(file.error);
+        return out;
     }
-    if (!S_ISREG(st.st_mode))
-        return fail(PartState::blocked, std::string(S_ISDIR(st.st_mode) ? "a folder" : "not a regular file") +
-                                            " has the name of a part file; remove it");
-    if (static_cast<std::uint64_t>(st.st_size) != expected)
-        return fail(PartState::invalid, "wrong size (" + std::to_string(st.st_size) + " bytes, expected " +
-                                            std::to_string(expected) + "): truncated or from another configuration");
-    ReadFileResult file = read_file(path, static_cast<std::size_t>(expected));
-    if (!file.content) {
-        return fail(file.failure == ReadFailure::missing ? PartState::missing : PartState::invalid, file.reason);
-    }
-    const std::string& b = *file.content;
-    if (b.size() != expected)
-        return fail(PartState::invalid, "wrong size (" + std::to_string(b.size()) + " bytes, expected " +
-                                            std::to_string(expected) + "): changed while read");
-    if (std::memcmp(b.data(), magic, sizeof magic) != 0) return fail(PartState::invalid, "not an srl part file");
+    const std::string& b = file.bytes;
     Reader rd(b);
-    std::uint64_t h = 0, arm = 0, shape = 0, run = 0, n = 0, learners = 0, sum = 0;
+    std::uint64_t h = 0, arm = 0, shape = 0, run = 0, n = 0, learners = 0;
     rd.get(h, 8);
     rd.get(arm, 1);
     rd.get(shape, 1);
@@ -160,9 +156,7 @@ PartRead read_part(const std::string& path, std::uint64_t hash, std::size_t tria
             q = static_cast<std::uint32_t>(v);
         }
     }
-    const std::size_t body = rd.pos();
-    rd.get(sum, 8);
-    if (sum != fnv1a(b, body)) return fail(PartState::invalid, "checksum mismatch: the file is corrupt");
+    if (!rd.checksum_ok()) return fail(PartState::invalid, "checksum mismatch: the file is corrupt");
     out.state = PartState::ok;
     out.result = std::move(r);
     return out;

@@ -76,6 +76,10 @@ struct TaskResult {
     std::array<LearnerResult, learner_count> learners{};  // indexed as srl::learners
 };
 
+/// The agents' seed of run `run` of a data set: derived from the data stream of this (data set,
+/// run), the same for every learner (and every study of the same seed).
+std::uint64_t agent_seed(std::uint64_t seed, DataSetId dataset, std::size_t run) noexcept;
+
 /// Runs every learner on run `run` of the data set. On a learner error
 /// (a rejected step) returns nullopt and sets `error`.
 std::optional<TaskResult> run_task(const ExperimentConfig& config, DataSetId dataset, std::size_t run,
