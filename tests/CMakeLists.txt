@@ -72,6 +72,13 @@ srl_add_catch_test(test_loader test_loader.cpp LIBS srl_host_data)
 # (docs/RELIABILITY.md, "Files and the command line").
 srl_add_catch_test(test_cli_files test_cli_files.cpp LIBS srl_host_data srl_host_experiment)
 srl_add_catch_test(test_cli_io test_cli_io.cpp LIBS srl_io)
+# The precision study's quantized-storage model and its parts (host/experiment/precision.hpp):
+# plain double arithmetic and the shared part envelope, so Release only (not even built under
+# the sanitizers).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  srl_add_catch_test(test_precision test_precision.cpp LIBS srl_host_data srl_host_experiment
+    LABELS "precision;build-independent")
+endif()
 
 # Fixed point: the type, its integer math and sampler, the learners against double.
 srl_add_catch_test(test_fixed test_fixed.cpp LABELS fixed)

@@ -38,6 +38,7 @@ add_library(srl_host_experiment STATIC
   src/parts.cpp
   src/pool.cpp
   src/outputs.cpp
+  src/precision.cpp
   "${_hash_header}")
 target_include_directories(srl_host_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src "${CMAKE_CURRENT_BINARY_DIR}/generated")
