@@ -5,6 +5,7 @@ add_executable(srl_cli
   cmd_dataset.cpp
   cmd_replicate.cpp
   cmd_accuracy.cpp
+  cmd_study_precision.cpp
   lock.cpp
   run_common.cpp)
 set_target_properties(srl_cli PROPERTIES OUTPUT_NAME srl)
@@ -30,6 +31,7 @@ if(SRL_INSTALL)
   # The report reads the registry and the paper's Table 1 beside itself when installed (registry.py).
   install(FILES
     ${PROJECT_SOURCE_DIR}/host/experiment/report.py
+    ${PROJECT_SOURCE_DIR}/host/experiment/precision.py
     ${PROJECT_SOURCE_DIR}/host/experiment/registry.py
     ${PROJECT_SOURCE_DIR}/host/experiment/paper_table1.csv
     ${PROJECT_SOURCE_DIR}/include/srl/learners.def

@@ -27,4 +27,10 @@ void add_replicate_command(CLI::App& app);
 // `srl accuracy`: error tables of the fixed-point functions against double.
 void add_accuracy_command(CLI::App& app);
 
+// `srl study precision`: how many bits a stochastic synapse needs (on the `study` parent).
+void add_study_precision(CLI::App& study);
+
+// `srl study`: the parent of the studies.
+void add_study_command(CLI::App& app);
+
 }  // namespace srl::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
         add_dataset_command(app);
         add_replicate_command(app);
         add_accuracy_command(app);
+        add_study_command(app);
 
         try {
             app.parse(argc, argv);
