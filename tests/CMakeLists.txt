@@ -184,6 +184,18 @@ set_tests_properties(report:quade_and_ttest PROPERTIES LABELS "report;build-inde
 add_test(NAME report:randomized_anova COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_anova.py)
 set_tests_properties(report:randomized_anova PROPERTIES LABELS "report;build-independent" TIMEOUT 300 COST 10)
 
+# The precision study's statistics on known answers (Holm, the one-sided test, the verdicts).
+add_test(NAME report:precision_stats COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_precision_stats.py)
+set_tests_properties(report:precision_stats PROPERTIES LABELS "report;build-independent" TIMEOUT 120 COST 2)
+# `srl study precision` end to end on a reduced grid: its double pass equal to srl replicate's
+# runs, the formats from the ranges, threads, resume, shards combined with --from, damaged parts.
+if(TARGET srl_cli)
+  add_test(NAME study:precision_smoke
+    COMMAND ${SRL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/replicate/check_precision.py $<TARGET_FILE:srl_cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/precision-smoke --with-report)
+  set_tests_properties(study:precision_smoke PROPERTIES LABELS "study" TIMEOUT 300 COST 5)
+endif()
+
 # Reduced learning parity of the fixed-point learners with double (the full 50-run check is
 # a benchmark: host/scripts/compare_runs.py on two `srl replicate` folders).
 if(TARGET srl_cli)
