@@ -54,7 +54,7 @@ using host::PrecisionTask;
 
 constexpr std::uint64_t max_runs = 100000;
 constexpr std::uint64_t min_trials = 2, max_trials = 100000000;
-constexpr double max_margin = 1024.0;
+constexpr double min_margin = 0.125, max_margin = 1024.0;
 
 constexpr ReportScript precision_report{"precision.py", "SRL_PRECISION_SCRIPT",
                                         "the report (precision.md, precision.csv, figures)",
@@ -109,13 +109,13 @@ bool parse_bits(const std::string& text, std::vector<int>& bits, std::string& er
     return true;
 }
 
-// A plain decimal number (digits, at most one point) in [1, max_margin].
+// A plain decimal number (digits, at most one point) in [min_margin, max_margin].
 bool parse_margin(const std::string& text, double& margin) {
     if (text.empty() || text.find_first_not_of("0123456789.") != std::string::npos ||
         std::count(text.begin(), text.end(), '.') > 1 || text.front() == '.' || text.back() == '.')
         return false;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), margin);
-    return ec == std::errc{} && end == text.data() + text.size() && margin >= 1.0 && margin <= max_margin;
+    return ec == std::errc{} && end == text.data() + text.size() && margin >= min_margin && margin <= max_margin;
 }
 
 // "v=3,w=4": integer bits for some of v, w, sigma, eps (0..31), instead of the measured ones.
@@ -174,6 +174,7 @@ int run_pass(const char* tool, const char* what, const std::vector<PrecisionTask
     std::vector<std::string> blocked;
     for (std::size_t i = 0; i < tasks.size(); ++i) {
         const std::string name = host::precision_part_name(tasks[i].bits, tasks[i].dataset, tasks[i].run);
+        std::vector<std::string> unusable;
         for (const fs::path& d : dirs) {
             host::PrecisionPartRead r = host::read_precision_part((d / "parts" / name).string(), hash(tasks[i]), tasks[i],
                                                                   config.trials);
@@ -182,10 +183,12 @@ int run_pass(const char* tool, const char* what, const std::vector<PrecisionTask
                 break;
             }
             if (r.state == host::PartState::blocked) blocked.push_back(task_label(tasks[i]) + ": " + r.error);
-            if (r.state == host::PartState::invalid)
-                std::cerr << tool << ": note: recomputing " << task_label(tasks[i]) << ": " << r.error << '\n';
+            if (r.state == host::PartState::invalid) unusable.push_back(r.error);
         }
-        if (!pass.results[i]) todo.push_back(i);
+        if (pass.results[i]) continue;
+        for (const std::string& why : unusable)
+            std::cerr << tool << ": note: recomputing " << task_label(tasks[i]) << ": " << why << '\n';
+        todo.push_back(i);
     }
     if (!blocked.empty()) {
         for (const std::string& b : blocked) std::cerr << tool << ": error: " << b << '\n';
@@ -244,8 +247,8 @@ int run_study_precision(const PrecisionOptions& o) {
         return exit_usage;
     }
     if (!parse_margin(o.margin, config.margin)) {
-        std::cerr << tool << ": error: --margin '" << o.margin << "': expected a plain decimal number in 1.."
-                  << max_margin << ", e.g. 1 or 1.5\n";
+        std::cerr << tool << ": error: --margin '" << o.margin << "': expected a plain decimal number in " << min_margin
+                  << ".." << max_margin << ", e.g. 1, 2 or 0.5\n";
         return exit_usage;
     }
     std::vector<fs::path> dirs = {fs::path(o.out)};
@@ -399,7 +402,8 @@ void add_study_precision(CLI::App& study) {
                         ", e.g. 8-16 or 8,10,12; double is always the reference")
         ->capture_default_str();
     cmd->add_option("--margin", o->margin,
-                    "the integer bits of a quantity hold MARGIN times the largest |value| the double runs reach (1..1024)")
+                    "the integer bits of a quantity hold MARGIN times the largest |value| the double runs reach (0.125..1024; "
+                    "below 1, larger values saturate)")
         ->capture_default_str();
     cmd->add_option("--int-bits", o->int_bits,
                     "integer bits given for some quantities instead of measured, e.g. v=3,w=4,sigma=3,eps=3 (the "

@@ -167,8 +167,8 @@ def load_manifest(path):
     if (not isinstance(bits, list) or not bits or
             any(not isinstance(b, int) or isinstance(b, bool) or b < 1 for b in bits) or bits != sorted(set(bits))):
         raise InputError(f"{path}: \"config\".\"bits\" must be an ascending list of positive integers, got {bits!r}")
-    if not isinstance(config["margin"], (int, float)) or not config["margin"] >= 1:
-        raise InputError(f"{path}: \"config\".\"margin\" must be a number >= 1, got {config['margin']!r}")
+    if isinstance(config["margin"], bool) or not isinstance(config["margin"], (int, float)) or not config["margin"] > 0:
+        raise InputError(f"{path}: \"config\".\"margin\" must be a positive number, got {config['margin']!r}")
     return config
 
 
@@ -351,6 +351,10 @@ def write_md(path, config, data, splits, results, datasets):
         "double runs on that data set, the rest fraction bits; stochastic rounding, saturation). Reward lost = "
         "double - format, per run, in percentage points (pp), positive a loss. Method: docs/STUDIES.md, "
         "\"Precision\"; the formulas: host/experiment/precision.py.")
+    if config.get("int_bits"):
+        add("")
+        add("Integer bits given instead of measured (--int-bits): " +
+            ", ".join(f"{q} {i}" for q, i in config["int_bits"].items()) + ".")
     add("")
     add(f"Tests: per learner, data set, format and window, a paired t-test of the loss against 0 (two-sided) and "
         f"a one-sided paired t-test of `loss < {DELTA:g} pp` (within), each Holm-corrected within its family "

@@ -170,7 +170,7 @@ def main():
         check(all(math.isfinite(float(x["lost_pp"])) for x in table), "finite losses")
 
     # bad command lines
-    for opt, value in (("--bits", "3"), ("--bits", "9-8"), ("--bits", "8,x"), ("--margin", "0.5"), ("--margin", "1e3"),
+    for opt, value in (("--bits", "3"), ("--bits", "9-8"), ("--bits", "8,x"), ("--margin", "0.1"), ("--margin", "1e3"), ("--margin", "2048"),
                        ("--int-bits", "x=1"), ("--int-bits", "v=1,v=2"), ("--int-bits", "w=40")):
         p = run(base[:3] + ["--out", os.path.join(work, "bad"), opt, value], expect=2)
         check(opt in p.stderr, f"{opt} {value}: the option is named ({p.stderr.strip()!r})")
