@@ -172,28 +172,39 @@ int run_pass(const char* tool, const char* what, const std::vector<PrecisionTask
     pass.results.assign(tasks.size(), std::nullopt);
     std::vector<std::size_t> todo;
     std::vector<std::string> blocked;
+    std::size_t other_configuration = 0;
     for (std::size_t i = 0; i < tasks.size(); ++i) {
         const std::string name = host::precision_part_name(tasks[i].bits, tasks[i].dataset, tasks[i].run);
-        std::vector<std::string> unusable;
-        for (const fs::path& d : dirs) {
-            host::PrecisionPartRead r = host::read_precision_part((d / "parts" / name).string(), hash(tasks[i]), tasks[i],
-                                                                  config.trials);
+        std::string unusable;  // why the output folder's own part could not be used
+        std::size_t unusable_elsewhere = 0;
+        for (std::size_t k = 0; k < dirs.size(); ++k) {
+            host::PrecisionPartRead r = host::read_precision_part((dirs[k] / "parts" / name).string(), hash(tasks[i]),
+                                                                  tasks[i], config.trials);
             if (r.state == host::PartState::ok) {
                 pass.results[i] = std::move(r.result);
                 break;
             }
-            if (r.state == host::PartState::blocked) blocked.push_back(task_label(tasks[i]) + ": " + r.error);
-            if (r.state == host::PartState::invalid) unusable.push_back(r.error);
+            if (r.state == host::PartState::missing) continue;
+            if (k > 0) {
+                ++unusable_elsewhere;  // another configuration's part, or damaged: not ours to fix
+            } else if (r.state == host::PartState::blocked) {
+                blocked.push_back(task_label(tasks[i]) + ": " + r.error);
+            } else {
+                unusable = r.error;
+            }
         }
         if (pass.results[i]) continue;
-        for (const std::string& why : unusable)
-            std::cerr << tool << ": note: recomputing " << task_label(tasks[i]) << ": " << why << '\n';
+        if (!unusable.empty()) std::cerr << tool << ": note: recomputing " << task_label(tasks[i]) << ": " << unusable << '\n';
+        other_configuration += unusable_elsewhere;
         todo.push_back(i);
     }
     if (!blocked.empty()) {
         for (const std::string& b : blocked) std::cerr << tool << ": error: " << b << '\n';
         return exit_failure;
     }
+    if (other_configuration > 0)
+        std::cerr << tool << ": note: " << what << ": " << other_configuration
+                  << " parts in the --from folders are of another configuration (or damaged) and were not used\n";
     const std::size_t already = tasks.size() - todo.size();
     if (already > 0 && !todo.empty())
         std::cerr << tool << ": " << what << ": resuming: " << already << " of " << tasks.size() << " runs already done\n";

@@ -11,6 +11,7 @@ Checks, against the files themselves and `srl replicate`:
     that hold them, its fraction bits the rest; no quantized value exceeds its format's range;
   - --threads 1 and 2, a resumed run, and two shards combined with --from give byte-identical
     runs.csv and splits.csv, and the combining run and the resumed one compute nothing;
+  - --from reuses another folder's double pass (another --margin), noting its other parts once;
   - a corrupt and a deleted part are computed again, with the same results;
   - precision.md, precision.csv and answer.csv are written (with --with-report);
   - bad --bits, --margin and --int-bits fail with exit status 2 naming the option.
@@ -145,6 +146,15 @@ def main():
     p = run(base + ["--out", m, "--from", s0, "--from", s1, "--no-report"])
     check("benchmark: 0 trials" in p.stdout, "combining the shards computes nothing")
     same(m, "two shards combined")
+    # another margin from the same double pass: only the quantized runs are computed, and the
+    # --from folder's parts of the other splits are counted, not listed
+    m2 = os.path.join(work, "margin2")
+    p = run(base + ["--margin", "2", "--out", m2, "--from", a, "--no-report"])
+    check(f"benchmark: {len(BITS) * len(DATASETS) * RUNS * len(LEARNERS) * TRIALS} trials" in p.stdout,
+          "--from reuses the double pass")
+    check("parts in the --from folders are of another configuration" in p.stderr and "recomputing" not in p.stderr,
+          f"one note for the --from folder's other parts: {p.stderr!r}")
+    check(read(os.path.join(m2, "runs.csv")) != outputs["runs.csv"], "another margin, other results")
     # damaged parts
     parts = os.path.join(a, "parts")
     names = sorted(os.listdir(parts))
