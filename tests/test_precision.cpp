@@ -235,9 +235,10 @@ TEST_CASE("run_precision_task: the double pass is the replication's run", "[prec
 }
 
 TEST_CASE("run_precision_task: a quantized run stays within its formats' rounding of double", "[precision]") {
-    // 31 fraction bits left after the measured integer bits at 32 total bits: every stored value is
-    // moved by less than 2^-26 per trial. Over 200 trials the windows' mean reward stays within 1e-5
-    // of double's (measured: 1e-9), while 8 bits move it by 1e-2.
+    // At 32 total bits the 31 after the sign less the measured integer bits (2 to 4 here) leave 27 to
+    // 29 fraction bits: every store moves a value by less than 2^-27. Over 200 trials the windows'
+    // mean reward stays within 1e-5 of double's (measured: 1e-9), while 8 bits move it by 1e-2. It is
+    // not equal: stochastic rounding moves every value that is not on the grid.
     srl::host::PrecisionConfig config;
     config.trials = 200;
     config.seed = 3;

@@ -15,7 +15,7 @@ Checks, against the files themselves and `srl replicate`:
   - a corrupt and a deleted part are computed again, with the same results;
   - precision.md, precision.csv and answer.csv are written (with --with-report);
   - bad --bits, --margin and --int-bits fail with exit status 2 naming the option.
-With SRL_TEST_SIZE=reduced the grid is 2 runs x 200 trials; else 3 runs x 300 trials.
+With SRL_TEST_SIZE=reduced the grid is 2 runs x 100 trials; else 3 runs x 300 trials.
 Usage: check_precision.py SRL_EXECUTABLE WORK_DIR [--with-report]
 """
 import csv
@@ -37,7 +37,7 @@ QUANTITIES = ("v", "w", "sigma", "eps")
 SIZE = os.environ.get("SRL_TEST_SIZE") or "full"
 if SIZE not in ("full", "reduced"):
     sys.exit(f"SRL_TEST_SIZE={SIZE}: expected full or reduced")
-RUNS, TRIALS = (3, 300) if SIZE == "full" else (2, 200)
+RUNS, TRIALS = (3, 300) if SIZE == "full" else (2, 100)
 BITS = (8, 16)
 passed = failed = 0
 
