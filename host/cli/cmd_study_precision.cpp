@@ -386,7 +386,7 @@ int run_study_precision(const PrecisionOptions& o) {
     rc = o.no_report ? exit_ok : run_report(tool, precision_report, out, !o.no_figures);
     if (rc == exit_ok)
         std::printf("results in %s: runs.csv splits.csv manifest.json%s\n", out.string().c_str(),
-                    o.no_report ? "" : (o.no_figures ? " precision.md precision.csv" : " precision.md precision.csv precision-*.png"));
+                    o.no_report ? "" : (o.no_figures ? " precision.md precision.csv answer.csv" : " precision.md precision.csv answer.csv precision-*.png"));
     return rc;
 }
 
