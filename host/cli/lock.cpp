@@ -61,6 +61,8 @@ std::string describe_holder(const std::string& text, long& pid) {
            (since.empty() ? "" : ", since " + since);
 }
 
+}  // namespace
+
 std::string utc_now() {
     const std::time_t t = std::time(nullptr);
     std::tm tm{};
@@ -69,8 +71,6 @@ std::string utc_now() {
     std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
     return buf;
 }
-
-}  // namespace
 
 DirLock::~DirLock() {
     if (fd_ >= 0) {
