@@ -76,6 +76,13 @@ srl_add_catch_test(test_loader test_loader.cpp LIBS srl_host_data)
 # (docs/RELIABILITY.md, "Files and the command line").
 srl_add_catch_test(test_cli_files test_cli_files.cpp LIBS srl_host_data srl_host_experiment)
 srl_add_catch_test(test_cli_io test_cli_io.cpp LIBS srl_io)
+# The precision study's quantized-storage model and its parts (host/experiment/precision.hpp):
+# plain double arithmetic and the shared part envelope, so Release only (not even built under
+# the sanitizers).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  srl_add_catch_test(test_precision test_precision.cpp LIBS srl_host_data srl_host_experiment
+    LABELS "precision;build-independent")
+endif()
 
 # Fixed point: the type, its integer math and sampler, the learners against double.
 srl_add_catch_test(test_fixed test_fixed.cpp LABELS fixed)
@@ -194,6 +201,17 @@ if(TARGET srl_cli)
             ${CMAKE_CURRENT_BINARY_DIR}/learners-studies)
   set_tests_properties(replicate:learners_and_studies PROPERTIES LABELS "replicate;build-independent" TIMEOUT 600
     COST 15)
+endif()
+# The precision study's statistics on known answers (Holm, the one-sided test, the verdicts).
+add_test(NAME report:precision_stats COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_precision_stats.py)
+set_tests_properties(report:precision_stats PROPERTIES LABELS "report;build-independent" TIMEOUT 120 COST 2)
+# `srl study precision` end to end on a reduced grid: its double pass equal to srl replicate's
+# runs, the formats from the ranges, threads, resume, shards combined with --from, damaged parts.
+if(TARGET srl_cli)
+  add_test(NAME study:precision_smoke
+    COMMAND ${SRL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/replicate/check_precision.py $<TARGET_FILE:srl_cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/precision-smoke --with-report)
+  set_tests_properties(study:precision_smoke PROPERTIES LABELS "study" TIMEOUT 300 COST 5)
 endif()
 
 # Reduced learning parity of the fixed-point learners with double (the full 50-run check is

@@ -6,7 +6,9 @@ add_executable(srl_cli
   cmd_replicate.cpp
   cmd_study.cpp
   cmd_accuracy.cpp
-  lock.cpp)
+  cmd_study_precision.cpp
+  lock.cpp
+  run_common.cpp)
 set_target_properties(srl_cli PROPERTIES OUTPUT_NAME srl)
 target_link_libraries(srl_cli PRIVATE srl::srl srl_host_data srl_host_experiment CLI11::CLI11
   nlohmann_json::nlohmann_json Threads::Threads srl_warnings)
@@ -31,6 +33,7 @@ if(SRL_INSTALL)
   install(FILES
     ${PROJECT_SOURCE_DIR}/host/experiment/report.py
     ${PROJECT_SOURCE_DIR}/host/experiment/study.py
+    ${PROJECT_SOURCE_DIR}/host/experiment/precision.py
     ${PROJECT_SOURCE_DIR}/host/experiment/registry.py
     ${PROJECT_SOURCE_DIR}/host/experiment/paper_table1.csv
     ${PROJECT_SOURCE_DIR}/include/srl/learners.def

@@ -126,6 +126,7 @@ void add_study_command(CLI::App& app) {
     study->require_subcommand(1);
     add_study_ablation(*study);
     add_study_hybrid(*study);
+    add_study_precision(*study);
 }
 
 }  // namespace srl::cli

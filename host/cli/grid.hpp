@@ -2,8 +2,11 @@
 // The grid machinery behind `srl replicate`, `srl merge` and `srl study`: a set of learners x
 // every data set x runs, computed into part files (resumable, shardable, merged byte for byte),
 // then runs.csv, curves.csv, run_curves.csv, manifest.json and a report drawn by Python
-// (report.py for a replication, study.py for a study). Implemented in cmd_replicate.cpp.
+// (report.py for a replication, study.py for a study). Implemented in cmd_replicate.cpp, on the
+// folder, worker and report machinery of run_common.hpp (the options' limits are there too).
 #pragma once
+
+#include "run_common.hpp"
 
 #include <srl/agent.hpp>
 #include <srl/host/experiment.hpp>
@@ -40,11 +43,6 @@ struct GridJob {
     /// records it, so that `srl merge` draws the same report.
     std::string study;
 };
-
-/// The limits of the options, as --help and docs/REPLICATION.md state them.
-inline constexpr std::uint64_t max_runs = 100000;
-inline constexpr std::uint64_t min_trials = 2, max_trials = 100000000;
-inline constexpr std::uint64_t max_threads = 1024;
 
 /// --runs, --trials, --threads, --seed, --shard, --out, --no-report, --no-figures on `cmd`.
 /// `report` names what --no-report and --no-figures leave out.

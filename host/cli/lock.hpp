@@ -32,4 +32,7 @@ private:
 /// Who holds the lock of `dir`, when a running process does: "srl replicate, pid 1234, since ...".
 std::optional<std::string> lock_holder(const std::string& dir);
 
+/// The time now, as 2026-12-22T10:00:00Z (the lock's "since", the manifests' times).
+std::string utc_now();
+
 }  // namespace srl::cli

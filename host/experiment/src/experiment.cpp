@@ -281,6 +281,11 @@ std::vector<std::string> scalar_names() {
 
 bool is_scalar(std::string_view name) noexcept { return find_scalar(name) != nullptr; }
 
+std::uint64_t agent_seed(std::uint64_t seed, DataSetId dataset, std::size_t run) noexcept {
+    SplitMix64 mix(stream_seed(seed, dataset.arm, dataset.shape, run) ^ 0x5EEDA6E7C0FFEE01ULL);
+    return mix.next();
+}
+
 std::optional<TaskResult> run_task(const ExperimentConfig& config, DataSetId dataset, std::size_t run,
                                    std::string* error) {
     TaskResult result;
@@ -292,9 +297,7 @@ std::optional<TaskResult> run_task(const ExperimentConfig& config, DataSetId dat
         return std::nullopt;
     }
     const Dataset data = generate(dataset.arm, dataset.shape, config.trials, config.seed, run);
-    // The agents' seed: derived from the data stream of this (data set, run), the same for every learner.
-    SplitMix64 mix(stream_seed(config.seed, dataset.arm, dataset.shape, run) ^ 0x5EEDA6E7C0FFEE01ULL);
-    const std::uint64_t agent_seed = mix.next();
+    const std::uint64_t seed = agent_seed(config.seed, dataset, run);
     std::vector<double> rewards(data.rows());
     result.learners.resize(config.learners.size());
     for (std::size_t l = 0; l < config.learners.size(); ++l) {
@@ -303,7 +306,7 @@ std::optional<TaskResult> run_task(const ExperimentConfig& config, DataSetId dat
         std::string why;
         if (run_learner == nullptr) {
             why = "learner " + choice.label + " is not built for scalar " + config.scalar;
-        } else if (run_learner(data, agent_seed, choice.switch_at, rewards, &why)) {
+        } else if (run_learner(data, seed, choice.switch_at, rewards, &why)) {
             LearnerResult& lr = result.learners[l];
             for (std::size_t w = 0; w < window_count; ++w)
                 lr.windows[w] = detail::window_stats(rewards, window_bounds(static_cast<Window>(w), data.rows()));
