@@ -39,29 +39,10 @@ if SIZE not in ("full", "reduced"):
     sys.exit(f"SRL_TEST_SIZE={SIZE}: expected full or reduced")
 RUNS, TRIALS = (3, 300) if SIZE == "full" else (2, 100)
 BITS = (8, 16)
-passed = failed = 0
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import check_replicate as harness  # noqa: E402  (its check, run and read, and the counts)
 
-
-def check(cond, what):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print("FAILED:", what)
-
-
-def run(args, expect=0):
-    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if p.returncode != expect:
-        print("command:", " ".join(args), "rc", p.returncode, "\n", p.stdout, p.stderr)
-    check(p.returncode == expect, f"exit code {expect} from {' '.join(args[1:])}")
-    return p
-
-
-def read(path):
-    with open(path, "rb") as f:
-        return f.read()
+check, run, read = harness.check, harness.run, harness.read
 
 
 def rows(path):
@@ -185,8 +166,8 @@ def main():
         p = run(base[:3] + ["--out", os.path.join(work, "bad"), opt, value], expect=2)
         check(opt in p.stderr, f"{opt} {value}: the option is named ({p.stderr.strip()!r})")
 
-    print(f"check_precision: {passed} passed, {failed} failed")
-    return 0 if failed == 0 else 1
+    print(f"check_precision: {harness.passed} passed, {harness.failed} failed")
+    return 0 if harness.failed == 0 else 1
 
 
 if __name__ == "__main__":
