@@ -65,6 +65,7 @@ from scipy import stats  # noqa: E402
 
 import report  # noqa: E402
 from report import InputError, fmt_p, paired_t  # noqa: E402
+from study import ci95, holm  # noqa: E402  (Holm's adjustment and the t interval, shared)
 
 ALPHA = 0.05
 DELTA = 1.0  # pp: the margin of "within 1 pp of double"
@@ -88,22 +89,6 @@ PRECISION_HEADER = ["arm", "shape", "learner", "bits", "window", "runs", "double
 
 # ----------------------------------------------------------------------------- statistics
 
-def holm(pvalues):
-    """Holm's step-down adjusted p-values, in the order given; NaN stays NaN (not counted in m)."""
-    p = np.asarray(pvalues, dtype=float)
-    out = np.full(p.shape, np.nan)
-    idx = np.flatnonzero(~np.isnan(p))
-    m = idx.size
-    if m == 0:
-        return out
-    order = idx[np.argsort(p[idx], kind="stable")]
-    running = 0.0
-    for rank, i in enumerate(order):
-        running = max(running, min(1.0, (m - rank) * p[i]))
-        out[i] = running
-    return out
-
-
 def within_test(lost, delta=DELTA):
     """One-sided test of H0: mean(lost) >= delta against mean(lost) < delta. dict(t, df, p, note)."""
     lost = np.asarray(lost, dtype=float)
@@ -120,15 +105,6 @@ def within_test(lost, delta=DELTA):
                 "note": "degenerate: every run loses the same; p taken as " + ("0" if below else "1")}
     t = (mean - delta) / (sd / math.sqrt(n))
     return {"t": t, "df": n - 1, "p": float(stats.t.cdf(t, n - 1)), "note": ""}
-
-
-def ci95(lost):
-    lost = np.asarray(lost, dtype=float)
-    n = lost.size
-    if n < 2:
-        return float("nan"), float("nan")
-    half = float(stats.t.ppf(0.975, n - 1) * lost.std(ddof=1) / math.sqrt(n))
-    return float(lost.mean()) - half, float(lost.mean()) + half
 
 
 def smallest_within(bits, ok):

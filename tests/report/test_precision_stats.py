@@ -22,16 +22,10 @@ from scipy import stats  # noqa: E402
 
 import precision  # noqa: E402
 
-passed = failed = 0
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "replicate"))
+import check_replicate as harness  # noqa: E402  (its check and the counts)
 
-
-def check(cond, what):
-    global passed, failed
-    if cond:
-        passed += 1
-    else:
-        failed += 1
-        print("FAILED:", what)
+check = harness.check
 
 
 def close(a, b, tol=1e-12):
@@ -136,8 +130,8 @@ def main():
     test_within()
     test_smallest()
     test_analyse()
-    print(f"test_precision_stats: {passed} passed, {failed} failed")
-    return 0 if failed == 0 else 1
+    print(f"test_precision_stats: {harness.passed} passed, {harness.failed} failed")
+    return 0 if harness.failed == 0 else 1
 
 
 if __name__ == "__main__":
