@@ -9,6 +9,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(data)  # srl_host_data: kinematics, data sets, CSV
 add_subdirectory(experiment)  # srl_host_experiment: the replication grid, parts, outputs
 add_subdirectory(reference)  # srl_reference: the double-precision Eigen reference (srl::ref)
+add_subdirectory(simd)  # srl_host_simd: srl::Population on the CPU's widest vector set (<srl/host/simd.hpp>)
 if(SRL_BUILD_BENCH)
   add_subdirectory(bench)  # srl_bench, srl_bench_trials: figures, not tests (docs/PERFORMANCE.md)
 endif()

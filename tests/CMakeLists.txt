@@ -54,6 +54,16 @@ srl_add_catch_test(test_math test_math.cpp)
 srl_add_catch_test(test_agent test_agent.cpp)
 # The hybrid schedules against the learners they start and end as.
 srl_add_catch_test(test_hybrid test_hybrid.cpp)
+# srl::Population, each lane against its single Agent (population_check.hpp). At -O1: its many
+# instantiations compile in under half of -O3's time, and the lanes' bits do not depend on the
+# level (test_population_simd checks the vectorised code on every instruction set).
+srl_add_catch_test(test_population test_population.cpp)
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  target_compile_options(test_population PRIVATE -O1)
+  # The vector paths of host/simd (SSE2, AVX2, AVX-512), compiled as the bench and the srl tool
+  # compile them; it is about their code, which sanitizer builds do not have.
+  srl_add_catch_test(test_population_simd test_population_simd.cpp LIBS srl_host_simd)
+endif()
 # Checkpoints: the byte layout by hand, round trips, every refusal.
 srl_add_catch_test(test_checkpoint test_checkpoint.cpp)
 srl_add_catch_test(test_input test_input.cpp)

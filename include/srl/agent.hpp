@@ -76,6 +76,8 @@ template <> struct switch_trial<true> {
 };
 }  // namespace detail
 
+template <class AgentType, std::size_t Lanes> class Population;  // population.hpp: many Agents in lockstep
+
 template <class T, std::size_t In, std::size_t Hidden, std::size_t Out, Rule R, Noise N>
 class Agent : private detail::switch_trial<N == Noise::unit_to_synapse || N == Noise::network_to_synapse> {
     using Schedule = detail::switch_trial<N == Noise::unit_to_synapse || N == Noise::network_to_synapse>;
@@ -100,6 +102,7 @@ class Agent : private detail::switch_trial<N == Noise::unit_to_synapse || N == N
                                       Hidden * (In + 1) + 2 * Out * Hidden <= (std::size_t{1} << 30)),
                   "srl::Agent: for float and double, In + 1, Hidden and Out must not exceed 2^20, and the "
                   "weights and sigmas together 2^30 (the bound of the learned values' range assumes it)");
+    template <class, std::size_t> friend class Population;  // runs these equations lane by lane
 
 public:
     using scalar_type = T;
@@ -238,11 +241,7 @@ private:
             SRL_UNROLL for (std::size_t k = 0; k < Hidden; ++k) {
                 const std::size_t s = j * Hidden + k;
                 const T dw = delta_y[k] * eps_[sigma_index_at<L>(j, k)];
-                if constexpr (narrow) {
-                    back[k] += fx::mul_round<T>(dw, w[s]);  // dw (Q.F) times w (Q.F-1), rounded to T
-                } else {
-                    back[k] += dw * w[s];
-                }
+                back[k] += back_term(dw, w[s]);
                 w_next[s] = tr::mul_add(w[s], eta_w, dw, dither_);
                 mark(marks, w_next[s]);
             }
@@ -330,6 +329,15 @@ public:
             return fx::mul_floor<accumulator_type>(y, fx::add_exact<typename fmt::wide>(w, eps));
         } else {
             return y * (w + eps);
+        }
+    }
+
+    /// backpropagation's term dw_kj w_kj of back_k, with the old w_kj. Public for srl::Population.
+    SRL_ALWAYS_INLINE static T back_term(const T& dw, const weight_type& w) noexcept {
+        if constexpr (narrow) {
+            return fx::mul_round<T>(dw, w);  // dw (Q.F) times w (Q.F-1), rounded to T
+        } else {
+            return dw * w;
         }
     }
 

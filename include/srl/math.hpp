@@ -133,6 +133,26 @@ template <class F> SRL_ALWAYS_INLINE constexpr exp_reduction<F> exp_reduce(F x) 
     return {shifted, kd, r * (F(1) + q)};
 }
 
+/// The bits of red.shifted, whose low bits are k (exp_fast's table index is k mod N).
+template <class F> SRL_ALWAYS_INLINE typename bits_of<F>::uint exp_shifted_bits(const exp_reduction<F>& red) noexcept {
+    typename bits_of<F>::uint kb{};
+    std::memcpy(&kb, &red.shifted, sizeof kb);
+    return kb;
+}
+
+/// exp_fast's last step at run time: e^x from the reduction, kb (red.shifted's bits) and the
+/// bits and tail of table entry kb mod N (exp_fast reads the entry; srl::Population reads it
+/// for all its lanes at once).
+template <class F, class U>
+SRL_ALWAYS_INLINE F exp_from_entry(const exp_reduction<F>& red, U kb, U bits, F tail) noexcept {
+    using T = typename exp_limits<F>::table;
+    using B = bits_of<F>;
+    const U sb = static_cast<U>(bits + static_cast<U>(kb << (B::mantissa - T::log2_size)));
+    F s{};
+    std::memcpy(&s, &sb, sizeof s);
+    return s + s * (tail + red.p);
+}
+
 /// |x| < exp_limits<F>::fast: e^x = s + s (tail[j] + p) with s = 2^e hi[j], k = N e + j.
 /// At run time s is built from bits: table[j].bits (hi[j]'s bits minus j << (mantissa -
 /// log2 N)) plus k << (mantissa - log2 N), one integer add that puts e into the exponent
@@ -149,13 +169,9 @@ template <class F> SRL_ALWAYS_INLINE constexpr F exp_fast(F x) noexcept {
         const F s = T::hi[j] * pow2<F>((k - j) / T::size);
         return s + s * (T::table[j].tail + red.p);
     }
-    U kb{};
-    std::memcpy(&kb, &red.shifted, sizeof kb);
+    const U kb = exp_shifted_bits(red);
     const auto& entry = T::table[kb & static_cast<U>(T::size - 1)];
-    const U sb = static_cast<U>(entry.bits + static_cast<U>(kb << (B::mantissa - T::log2_size)));
-    F s{};
-    std::memcpy(&s, &sb, sizeof s);
-    return s + s * (entry.tail + red.p);
+    return exp_from_entry(red, kb, entry.bits, entry.tail);
 }
 
 /// hi[j] = 2^(j/N) rounded: from hi[] in constant evaluation, from table[j].bits at run time.
@@ -185,11 +201,16 @@ template <class F> SRL_NOINLINE constexpr F exp_slow(F x) noexcept {
     return scale2(hi + hi * (T::table[j].tail + red.p), (k - j) / T::size);
 }
 
-template <class F> constexpr F exp(F x) noexcept {
-    // |x| < fast, in one compare (false for NaN and +-inf; a rounding of x * x near the
-    // bound only sends a value the fast path would also handle to the slow path)
+/// |x| < fast, in one compare (false for NaN and +-inf; a rounding of x * x near the
+/// bound only sends a value the fast path would also handle to the slow path): exp_fast(x)
+/// is e^x, else exp_slow(x) is.
+template <class F> SRL_ALWAYS_INLINE constexpr bool exp_in_fast_range(F x) noexcept {
     constexpr F fast2 = exp_limits<F>::fast * exp_limits<F>::fast;  // exact
-    if (SRL_LIKELY(x * x < fast2)) return exp_fast(x);
+    return x * x < fast2;
+}
+
+template <class F> constexpr F exp(F x) noexcept {
+    if (SRL_LIKELY(exp_in_fast_range(x))) return exp_fast(x);
     return exp_slow(x);
 }
 

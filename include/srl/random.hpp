@@ -62,6 +62,19 @@ public:
 
     constexpr result_type operator()() noexcept { return next(); }
 
+    /// next() on four state words kept elsewhere: srl::Population keeps the same word of all
+    /// its lanes' generators side by side and steps every lane at once.
+    SRL_ALWAYS_INLINE static constexpr result_type next(std::uint32_t& s0, std::uint32_t& s1, std::uint32_t& s2,
+                                                        std::uint32_t& s3) noexcept {
+        Xoshiro128ss g(s0, s1, s2, s3);
+        const result_type result = g.next();
+        s0 = g.s_[0];
+        s1 = g.s_[1];
+        s2 = g.s_[2];
+        s3 = g.s_[3];
+        return result;
+    }
+
     /// The raw state, for tests and checkpoints.
     constexpr std::uint32_t state(unsigned i) const noexcept { return s_[i & 3U]; }
 
@@ -80,6 +93,9 @@ public:
     }
 
 private:
+    /// The four words as they are (next(s0, s1, s2, s3) only: they come from a generator).
+    constexpr Xoshiro128ss(std::uint32_t s0, std::uint32_t s1, std::uint32_t s2, std::uint32_t s3) noexcept
+        : s_{s0, s1, s2, s3} {}
     static constexpr std::uint32_t rotl(std::uint32_t x, int k) noexcept {
         return (x << k) | (x >> (32 - k));
     }

@@ -224,6 +224,9 @@ template <class F> struct floating_traits {
     static constexpr double to_double(F x) noexcept { return static_cast<double>(x); }
     static constexpr bool is_finite(F x) noexcept { return math::is_finite(x); }
     static constexpr F logistic(F z) noexcept { return F(1) / (F(1) + math::exp(-z)); }
+    /// logistic(z) from e = math::exp(-z), the same operation (srl::Population computes e^-z
+    /// for all its lanes at once).
+    SRL_ALWAYS_INLINE static constexpr F logistic_of_exp(F e) noexcept { return F(1) / (F(1) + e); }
     static constexpr F uniform01(std::uint32_t bits) noexcept {
         return static_cast<F>(bits >> 8) * F(1.0 / 16777216.0);  // 24 bits: exact in float and double
     }
