@@ -136,6 +136,45 @@ template <class T> void check_all(std::uint64_t seed) {
     }
 }
 
+// A hybrid past its switch, restored to a snapshot from before it, learns at its first level
+// again; its second bank (float, double) once held synapse-level sigmas. They must not come
+// back: the synapse sigmas stay zero until the switch, so its own snapshot still restores,
+// and it goes on as an agent restored from that snapshot when it was fresh does.
+template <class T, Rule R, Noise Hybrid> void check_restore_before_switch(std::uint64_t seed) {
+    using A = srl::Agent<T, In, H, J, R, Hybrid>;
+    constexpr std::uint64_t switch_at = 20;
+    const srl::Params<T> p{};
+    A a(p, seed, switch_at);
+    srl::Xoshiro128ss inputs(seed);
+    const auto step = [&inputs](A& agent) {
+        std::array<T, In> x{};
+        std::array<T, J> t{};
+        for (auto& v : x) v = unit_value<T>(inputs);
+        for (auto& v : t) v = unit_value<T>(inputs);
+        return trial<T>(agent, x, t);
+    };
+    typename A::Snapshot early{};
+    for (int n = 0; n < 40; ++n) {
+        if (n == 5) early = a.snapshot();
+        step(a);
+    }
+    REQUIRE(a.level() == Noise::synapse);
+    REQUIRE(a.restore(early) == srl::Status::ok);
+    A fresh(p, seed + 1, switch_at);
+    REQUIRE(fresh.restore(early) == srl::Status::ok);
+    const srl::Xoshiro128ss saved = inputs;
+    for (int n = 0; n < 11; ++n) step(a);  // odd: the last learn() wrote into the second bank
+    inputs = saved;
+    for (int n = 0; n < 11; ++n) step(fresh);
+    const typename A::Snapshot st = a.snapshot();
+    for (std::size_t s = A::count_at(A::first_level); s < A::sigma_count; ++s) CHECK(same(st.sigma[s], T{}));
+    A check(p, seed, switch_at);
+    CHECK(check.restore(st) == srl::Status::ok);
+    const typename A::Snapshot fs = fresh.snapshot();
+    for (std::size_t s = 0; s < A::sigma_count; ++s) CHECK(same(st.sigma[s], fs.sigma[s]));
+    for (std::size_t e = 0; e < st.w.size(); ++e) CHECK(same(st.w[e], fs.w[e]));
+}
+
 }  // namespace
 
 TEST_CASE("hybrid: the default switch trial, and no cost to the other learners", "[hybrid]") {
@@ -186,4 +225,10 @@ TEST_CASE("hybrid: a checkpoint records the schedule and continues across the sw
         CHECK(a.action()[j] == resumed.action()[j]);
         for (std::size_t k = 0; k < H; ++k) CHECK(a.sigma(j, k) == resumed.sigma(j, k));
     }
+}
+
+TEST_CASE("hybrid: restored to a snapshot from before its switch, after it, it learns on from that snapshot alone", "[hybrid]") {
+    check_restore_before_switch<double, Rule::srl, Noise::unit_to_synapse>(70);
+    check_restore_before_switch<float, Rule::reinforce, Noise::network_to_synapse>(71);
+    check_restore_before_switch<srl::q16_16, Rule::srl, Noise::network_to_synapse>(72);
 }

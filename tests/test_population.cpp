@@ -101,6 +101,25 @@ TEST_CASE("hybrid schedules, lanes before and after their switch: each lane is i
     hybrid_case<srl::HybridU2S<double, 2, 3, 2>, 8>(904, 0, srl_test::sized(1000, 200));  // synapse level from trial 0
 }
 
+TEST_CASE("hybrid: a lane restored to a snapshot from before its switch, after it, is its Agent", "[population][hybrid]") {
+    using A = srl::HybridN2S<double, 2, 3, 2>;
+    constexpr std::size_t Lanes = 3;
+    srl_test::Pair<A, Lanes> pair(srl::Params<double>{}, srl_test::lane_seeds<Lanes>(950), 20);
+    std::vector<srl_test::Feed> feed;
+    for (std::size_t l = 0; l < Lanes; ++l) feed.emplace_back(950 + l);
+    int refusals = 0;
+    A::Snapshot early{};
+    for (int t = 0; t < 40; ++t) {
+        if (t == 5) early = pair.agents[1].snapshot();
+        REQUIRE(srl_test::trial(pair, feed, RunOptions{}, t, srl_test::DirectStep{}, refusals));
+    }
+    REQUIRE(pair.pop->restore(1, early) == srl::Status::ok);
+    REQUIRE(pair.agents[1].restore(early) == srl::Status::ok);
+    for (int t = 40; t < 51; ++t) REQUIRE(srl_test::trial(pair, feed, RunOptions{}, t, srl_test::DirectStep{}, refusals));
+    CHECK(srl_test::check_snapshots(pair, "11 trials after the restore"));
+    CHECK(A::validate(pair.pop->lane_snapshot(1)) == srl::Status::ok);
+}
+
 /// From values whose norm is a quarter of the range's bound, with learning rates large enough
 /// that updates would soon carry some lanes past it (as test_agent.cpp's check_growth): the
 /// lanes whose updates would leave the range refuse them (non_finite_update), the others learn.

@@ -493,6 +493,11 @@ public:
         v_[bank_] = st.v;
         w_[bank_] = st.w;
         sigma_[bank_] = st.sigma;
+        if constexpr (hybrid && guarded) {
+            // before the switch learn() writes only the first level's sigmas: the other bank's
+            // synapse sigmas must be the snapshot's zeros too, not those of a later trial
+            sigma_[bank_ ^ 1U] = st.sigma;
+        }
         eps_ = st.eps;
         r_hat_ = st.r_hat;
         noise_rng_ = Xoshiro128ss::from_state(st.rng[0], st.rng[1], st.rng[2], st.rng[3]);
