@@ -16,3 +16,11 @@ target_compile_definitions(srl_bench PRIVATE
 
 add_executable(srl_bench_trials trials_main.cpp)
 target_link_libraries(srl_bench_trials PRIVATE srl::srl srl_host_data srl_host_experiment srl_reference srl_warnings)
+
+# srl_bench_population: srl::Population vs the single Agent on every instruction set of host/simd,
+# with callgrind's instruction counts when valgrind is installed (docs/PERFORMANCE.md, "Population").
+add_executable(srl_bench_population population_main.cpp)
+target_link_libraries(srl_bench_population PRIVATE srl::srl srl_host_simd srl_host_data srl_host_experiment srl_reference
+  CLI11::CLI11 srl_warnings)
+target_compile_definitions(srl_bench_population PRIVATE
+  "SRL_BENCH_FLAGS=\"${_srl_bench_flags}\"" "SRL_BENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")

@@ -93,7 +93,7 @@ inline OpCount op_count(Rule rule, Noise noise, std::size_t In, std::size_t H, s
     const bool weight_y = has(rule, Rule::weight_y), sigma_abs = has(rule, Rule::sigma_abs), gain_y = has(rule, Rule::gain_y);
     const bool mean_y = gain_y && noise != Noise::synapse;
     OpCount c{};
-    c.mul = 3 * H * I + 3 * H + J + (weight_y ? 5 : 4) * H * J + (1 + (sigma_abs ? 2 : 3) + (gain_y ? 1 : 0)) * S + 3;
+    c.mul = 3 * H * I + 3 * H + J + (weight_y ? 5U : 4U) * H * J + (1U + (sigma_abs ? 2U : 3U) + (gain_y ? 1U : 0U)) * S + 3;
     c.add = 2 * H * I + 4 * H * J + H + 2 * J + 2 * S + 4 + (mean_y ? H : 0);
     c.div = H + J + 1 + (sigma_abs ? 0 : S) + (mean_y ? 1 : 0);
     c.logistic = H + J;
