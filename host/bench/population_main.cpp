@@ -139,6 +139,61 @@ template <class T> void measure_scalar(const host::Dataset& data, const Options&
     });
 }
 
+/// The 42 standard normals of a 6x6 SSRL trial, per lane: as the Agent draws them (the scalar
+/// ziggurat, one lane after another), as the Population does (lanes::standard_normals: the fast
+/// path for all lanes, the slow path per lane that missed), and the fast path alone (every
+/// word taken as a hit: not the right deviates, the cost without the rare path).
+struct DrawTimes {
+    Timing scalar, population, fast_only;
+};
+template <class T, std::size_t Lanes> DrawTimes measure_draws(Isa isa, const Options& opt) {
+    constexpr std::size_t S = Learner<T>::sigma_count;
+    using G = srl::detail::lanes::Generators<Lanes>;
+    G g{};
+    for (std::size_t l = 0; l < Lanes; ++l) g.set(l, Xoshiro128ss(std::uint64_t{l + 1}));
+    std::array<std::array<T, Lanes>, S> z{};
+    DrawTimes d;
+    Xoshiro128ss one(std::uint64_t{7});
+    d.scalar = measure(
+        [&](std::uint64_t k) {
+            for (std::uint64_t n = 0; n < k; ++n) {
+                Xoshiro128ss local = one;  // as Agent::draw_noise
+                for (std::size_t s = 0; s < S; ++s) z[s][0] = scalar_traits<T>::standard_normal(local);
+                one = local;
+                keep(z[0][0]);
+            }
+        },
+        1.0, opt);
+    d.population = measure(
+        [&](std::uint64_t k) {
+            simd::run(isa, [&] {
+                for (std::uint64_t n = 0; n < k; ++n) {
+                    srl::detail::lanes::standard_normals<T, Lanes, S>(g, z);
+                    keep(z[0][0]);
+                }
+            });
+        },
+        static_cast<double>(Lanes), opt);
+    d.fast_only = measure(
+        [&](std::uint64_t k) {
+            simd::run(isa, [&] {
+                std::array<G, 2> gen{g, g};
+                std::array<std::uint32_t, Lanes> word{};
+                std::array<std::uint32_t, Lanes> missed{};
+                for (std::uint64_t n = 0; n < k; ++n) {
+                    for (std::size_t s = 0; s < S; ++s) {
+                        srl::detail::lanes::normal_fast<T, Lanes>(gen[s % 2], gen[(s + 1) % 2], s % 32, word, z[s], missed);
+                    }
+                    keep(z[0][0]);
+                    keep(missed[0]);
+                }
+                g = gen[S % 2];
+            });
+        },
+        static_cast<double>(Lanes), opt);
+    return d;
+}
+
 /// The --count mode: n trials of `lanes` lanes (0: the single Agent) on the selected instruction set.
 template <class T> int count_trials(const host::Dataset& data, std::size_t lanes, std::uint64_t n) {
     const CoreData<T, In, J> core(data);
@@ -265,6 +320,18 @@ int main(int argc, char** argv) {
                 "target <= %.0f ns: double %s, float %s.\n\n",
                 agent_double, agent_float, agent_target_ns, mark(agent_double <= agent_target_ns),
                 mark(agent_float <= agent_target_ns));
+
+    std::printf("The 42 standard normals of one trial alone, ns per lane (%s, 16 lanes; the Agent's: the scalar "
+                "ziggurat), the Population's: the fast path for all lanes and the slow path for each lane that "
+                "missed, and the fast path alone (every word taken as a hit: the cost without the rare path):\n\n",
+                simd::name(simd::selected()));
+    std::printf("| scalar | as the Agent draws | as the Population draws | fast path alone |\n|---|---:|---:|---:|\n");
+    {
+        const DrawTimes dd = measure_draws<double, 16>(simd::selected(), opt);
+        const DrawTimes df = measure_draws<float, 16>(simd::selected(), opt);
+        std::printf("| double | %.1f | %.1f | %.1f |\n", dd.scalar.median, dd.population.median, dd.fast_only.median);
+        std::printf("| float | %.1f | %.1f | %.1f |\n\n", df.scalar.median, df.population.median, df.fast_only.median);
+    }
 
     if (!no_callgrind) {
         if (std::system("valgrind --version > /dev/null 2>&1") != 0) {
