@@ -321,9 +321,10 @@ int main(int argc, char** argv) {
                 agent_double, agent_float, agent_target_ns, mark(agent_double <= agent_target_ns),
                 mark(agent_float <= agent_target_ns));
 
-    std::printf("The 42 standard normals of one trial alone, ns per lane (%s, 16 lanes; the Agent's: the scalar "
-                "ziggurat), the Population's: the fast path for all lanes and the slow path for each lane that "
-                "missed, and the fast path alone (every word taken as a hit: the cost without the rare path):\n\n",
+    std::printf("The 42 standard normals of one trial alone, ns per lane, 16 lanes on %s: as the Agent draws them "
+                "(the scalar ziggurat), as the Population does (the fast path for all lanes, the slow path for each "
+                "lane that missed) and the fast path alone (every word taken as a hit: the cost without the rare "
+                "path):\n\n",
                 simd::name(simd::selected()));
     std::printf("| scalar | as the Agent draws | as the Population draws | fast path alone |\n|---|---:|---:|---:|\n");
     {
