@@ -58,7 +58,10 @@ srl_add_catch_test(test_hybrid test_hybrid.cpp)
 # instantiations compile in under half of -O3's time, and the lanes' bits do not depend on the
 # level (test_population_simd checks the vectorised code on every instruction set).
 srl_add_catch_test(test_population test_population.cpp)
-if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  # under the sanitizers a part of each case: every code path, at a fraction of the compile time
+  target_compile_definitions(test_population PRIVATE SRL_TEST_POPULATION_SANITIZED)
+else()
   target_compile_options(test_population PRIVATE -O1)
   # The vector paths of host/simd (SSE2, AVX2, AVX-512), compiled as the bench and the srl tool
   # compile them; it is about their code, which sanitizer builds do not have.

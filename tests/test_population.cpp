@@ -38,12 +38,22 @@ template <class A, std::size_t Lanes> void learner_case(std::uint64_t seed) {
 // 1, 3, 8 and 16, in a Latin square: learner i in scalar j has lane count (i + j) mod 4, so
 // every learner meets every lane count and every scalar does too, in 24 instantiations
 // instead of 96 (the test's compile time is what the whole cross product would cost).
+// Under the sanitizers (SRL_TEST_POPULATION_SANITIZED, set by tests/CMakeLists.txt) each learner
+// runs in one of the scalars (learner i in scalar i mod 4), and each of the other cases in part:
+// the code paths once more, at a fraction of the instantiations (and of their compile time).
+#if defined(SRL_TEST_POPULATION_SANITIZED)
+constexpr bool sanitized = true;
+#else
+constexpr bool sanitized = false;
+#endif
+
 template <srl::LearnerId L, std::size_t Lanes0, std::size_t Lanes1, std::size_t Lanes2, std::size_t Lanes3>
 void six_learners_case(std::uint64_t seed) {
-    learner_case<srl::AgentOf<L, double, 2, 3, 2>, Lanes0>(seed);
-    learner_case<srl::AgentOf<L, float, 2, 3, 2>, Lanes1>(seed + 1);
-    learner_case<srl::AgentOf<L, srl::q16_16, 2, 3, 2>, Lanes2>(seed + 2);
-    learner_case<srl::AgentOf<L, srl::q4_12, 2, 3, 2>, Lanes3>(seed + 3);
+    constexpr std::size_t only = static_cast<std::size_t>(L) % 4;
+    if constexpr (!sanitized || only == 0) learner_case<srl::AgentOf<L, double, 2, 3, 2>, Lanes0>(seed);
+    if constexpr (!sanitized || only == 1) learner_case<srl::AgentOf<L, float, 2, 3, 2>, Lanes1>(seed + 1);
+    if constexpr (!sanitized || only == 2) learner_case<srl::AgentOf<L, srl::q16_16, 2, 3, 2>, Lanes2>(seed + 2);
+    if constexpr (!sanitized || only == 3) learner_case<srl::AgentOf<L, srl::q4_12, 2, 3, 2>, Lanes3>(seed + 3);
 }
 
 TEST_CASE("SSRL: each lane is its Agent", "[population]") { six_learners_case<srl::LearnerId::SSRL, 1, 3, 8, 16>(100); }
@@ -61,21 +71,25 @@ TEST_CASE("REINFORCE N: each lane is its Agent", "[population]") {
 
 TEST_CASE("SSRL 6x7x6, the paper's largest network: each lane is its Agent", "[population]") {
     const RunOptions o = spoiling(srl_test::sized(20000, 1000));
-    run_pair<srl::SSRL<double, 6, 7, 6>, 8>(700, o);
     run_pair<srl::SSRL<float, 6, 7, 6>, 16>(701, o);
+#if !defined(SRL_TEST_POPULATION_SANITIZED)
+    run_pair<srl::SSRL<double, 6, 7, 6>, 8>(700, o);
     run_pair<srl::SSRL<srl::q4_12, 6, 7, 6>, 3>(703, o);
+#endif
 }
 
 // The other combinations of the rule's terms (the six learners have none or all three), each at
 // one noise level and in one scalar.
 TEST_CASE("every combination of the rule's terms: each lane is its Agent", "[population]") {
     const RunOptions o = spoiling(srl_test::sized(3000, 500));
+    run_pair<srl::Agent<double, 2, 3, 2, Rule::weight_y | Rule::gain_y, Noise::unit>, 3>(840, o);
+    run_pair<srl::Agent<float, 2, 3, 2, Rule::sigma_abs | Rule::gain_y, Noise::synapse>, 3>(850, o);
+#if !defined(SRL_TEST_POPULATION_SANITIZED)
     run_pair<srl::Agent<double, 2, 3, 2, Rule::weight_y, Noise::synapse>, 3>(800, o);
     run_pair<srl::Agent<float, 2, 3, 2, Rule::sigma_abs, Noise::unit>, 3>(810, o);
     run_pair<srl::Agent<srl::q4_12, 2, 3, 2, Rule::gain_y, Noise::network>, 3>(820, o);
     run_pair<srl::Agent<srl::q16_16, 2, 3, 2, Rule::weight_y | Rule::sigma_abs, Noise::synapse>, 3>(830, o);
-    run_pair<srl::Agent<double, 2, 3, 2, Rule::weight_y | Rule::gain_y, Noise::unit>, 3>(840, o);
-    run_pair<srl::Agent<float, 2, 3, 2, Rule::sigma_abs | Rule::gain_y, Noise::synapse>, 3>(850, o);
+#endif
 }
 
 template <class A, std::size_t Lanes> void hybrid_case(std::uint64_t seed, std::uint64_t switch_at, int trials) {
@@ -95,9 +109,11 @@ template <class A, std::size_t Lanes> void hybrid_case(std::uint64_t seed, std::
 TEST_CASE("hybrid schedules, lanes before and after their switch: each lane is its Agent", "[population][hybrid]") {
     const int trials = srl_test::sized(3000, 600);
     hybrid_case<srl::HybridU2S<double, 2, 3, 2>, 8>(900, 300, trials);
+    hybrid_case<srl::ReinforceN2S<srl::q4_12, 2, 3, 2>, 8>(903, 350, trials);
+#if !defined(SRL_TEST_POPULATION_SANITIZED)
     hybrid_case<srl::HybridN2S<float, 2, 3, 2>, 5>(901, 250, trials);
     hybrid_case<srl::ReinforceU2S<srl::q16_16, 2, 3, 2>, 3>(902, 200, trials);
-    hybrid_case<srl::ReinforceN2S<srl::q4_12, 2, 3, 2>, 8>(903, 350, trials);
+#endif
     hybrid_case<srl::HybridU2S<double, 2, 3, 2>, 8>(904, 0, srl_test::sized(1000, 200));  // synapse level from trial 0
 }
 
@@ -157,8 +173,10 @@ template <class A, std::size_t Lanes> void range_case(std::uint64_t seed) {
 }
 
 TEST_CASE("float and double: an update that would leave the range is refused in its lane only", "[population][range]") {
-    range_case<srl::ReinforceS<double, 3, 4, 3>, 4>(1000);
     range_case<srl::SNRL<float, 3, 4, 3>, 3>(1003);
+#if !defined(SRL_TEST_POPULATION_SANITIZED)
+    range_case<srl::ReinforceS<double, 3, 4, 3>, 4>(1000);
+#endif
 }
 
 TEST_CASE("a lane's snapshot loads into an Agent, and an Agent's into a lane; bad ones are refused", "[population][snapshot]") {

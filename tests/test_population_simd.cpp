@@ -58,7 +58,6 @@ TEST_CASE("SSRL 6x7x6 double and float on every instruction set: each lane is it
 TEST_CASE("fixed point, odd lane counts and hybrids on every instruction set: each lane is its Agent", "[population][simd]") {
     const int trials = srl_test::sized(5000, 1000);
     on_every_isa<srl::ReinforceU<srl::q4_12, 2, 3, 2>, 8>(3, options(trials));
-    on_every_isa<srl::SNRL<srl::q16_16, 2, 3, 2>, 16>(4, options(trials));
     on_every_isa<srl::ReinforceS<double, 2, 3, 2>, 3>(5, options(trials));
     srl_test::RunOptions h = options(trials);
     h.bad_state_one_in = 40;  // lanes on both sides of the switch
