@@ -68,6 +68,18 @@ public:
     /// A copy, made word by word: a plain copy of the object is a memcpy call at -Os on a
     /// Cortex-M0, where a caller wants the words in registers.
     SRL_ALWAYS_INLINE constexpr Xoshiro128ss copy() const noexcept { return Xoshiro128ss(Words{}, s_[0], s_[1], s_[2], s_[3]); }
+    /// next() on four state words kept elsewhere: srl::Population keeps the same word of all
+    /// its lanes' generators side by side and steps every lane at once.
+    SRL_ALWAYS_INLINE static constexpr result_type next(std::uint32_t& s0, std::uint32_t& s1, std::uint32_t& s2,
+                                                        std::uint32_t& s3) noexcept {
+        Xoshiro128ss g(Words{}, s0, s1, s2, s3);
+        const result_type result = g.next();
+        s0 = g.s_[0];
+        s1 = g.s_[1];
+        s2 = g.s_[2];
+        s3 = g.s_[3];
+        return result;
+    }
 
     /// The raw state, for tests and checkpoints.
     constexpr std::uint32_t state(unsigned i) const noexcept { return s_[i & 3U]; }
