@@ -66,7 +66,15 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   # under the sanitizers a part of each case: every code path, at a fraction of the compile time
   target_compile_definitions(test_population PRIVATE SRL_TEST_POPULATION_SANITIZED)
 else()
+  set(_grid_names double float q16_16 q4_12)
   target_compile_options(test_population PRIVATE -O1)
+  # the six learners x lanes 1, 3, 8, 16, one program per scalar (they build in parallel)
+  foreach(_scalar IN ITEMS 0 1 2 3)
+    list(GET _grid_names ${_scalar} _grid_name)
+    srl_add_catch_test(test_population_${_grid_name} test_population_grid.cpp PREFIX "population_grid_${_grid_name}:")
+    target_compile_definitions(test_population_${_grid_name} PRIVATE SRL_TEST_GRID_SCALAR=${_scalar})
+    target_compile_options(test_population_${_grid_name} PRIVATE -O1)
+  endforeach()
   # The vector paths of host/simd (SSE2, AVX2, AVX-512), compiled as the bench and the srl tool
   # compile them; it is about their code, which sanitizer builds do not have.
   srl_add_catch_test(test_population_simd test_population_simd.cpp LIBS srl_host_simd)

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // srl::Population against single Agents: every lane bit for bit the Agent of its seed fed the
-// lane's states and rewards (population_check.hpp), for the six learners in the four scalars
-// with 1, 3, 8 and 16 lanes (a Latin square), every combination of the rule's terms, the hybrid schedules with
-// lanes on both sides of their switch, the range refusals of float and double, snapshots and
-// restores, and invalid Params. Built with the baseline instruction set (the host's default
+// lane's states and rewards (population_check.hpp): the paper's largest network, every
+// combination of the rule's terms, the hybrid schedules with lanes on both sides of their
+// switch, the range saturation of float and double, snapshots and restores, and invalid Params
+// (the six learners in the four scalars with 1, 3, 8 and 16 lanes: test_population_grid.cpp). Built with the baseline instruction set (the host's default
 // build); test_population_simd.cpp runs the same check on every instruction set of host/simd.
 #include <srl/learners.hpp>
 
@@ -34,40 +34,28 @@ template <class A, std::size_t Lanes> void learner_case(std::uint64_t seed) {
     if constexpr (Lanes > 1) CHECK(refused > 0);  // lane 0 of 1 is never spoiled
 }
 
-// The six learners in the four scalars (2x3x2 networks), each pair with one of the lane counts
-// 1, 3, 8 and 16, in a Latin square: learner i in scalar j has lane count (i + j) mod 4, so
-// every learner meets every lane count and every scalar does too, in 24 instantiations
-// instead of 96 (the test's compile time is what the whole cross product would cost).
-// Under the sanitizers (SRL_TEST_POPULATION_SANITIZED, set by tests/CMakeLists.txt) each learner
-// runs in one of the scalars (learner i in scalar i mod 4), and each of the other cases in part:
-// the code paths once more, at a fraction of the instantiations (and of their compile time).
+// The six learners in the four scalars with 1, 3, 8 and 16 lanes, 20,000 trials: the release
+// build runs the whole grid in test_population_grid.cpp (one program per scalar). Under the
+// sanitizers (SRL_TEST_POPULATION_SANITIZED, set by tests/CMakeLists.txt) each learner runs
+// here instead, in one of the scalars (learner i in scalar i mod 4) with one lane count, and
+// each of the other cases below in part: the code paths once more, at a fraction of the
+// instantiations (and of their compile time).
 #if defined(SRL_TEST_POPULATION_SANITIZED)
-constexpr bool sanitized = true;
-#else
-constexpr bool sanitized = false;
-#endif
-
-template <srl::LearnerId L, std::size_t Lanes0, std::size_t Lanes1, std::size_t Lanes2, std::size_t Lanes3>
-void six_learners_case(std::uint64_t seed) {
+template <srl::LearnerId L, std::size_t Lanes> void sanitized_case(std::uint64_t seed) {
     constexpr std::size_t only = static_cast<std::size_t>(L) % 4;
-    if constexpr (!sanitized || only == 0) learner_case<srl::AgentOf<L, double, 2, 3, 2>, Lanes0>(seed);
-    if constexpr (!sanitized || only == 1) learner_case<srl::AgentOf<L, float, 2, 3, 2>, Lanes1>(seed + 1);
-    if constexpr (!sanitized || only == 2) learner_case<srl::AgentOf<L, srl::q16_16, 2, 3, 2>, Lanes2>(seed + 2);
-    if constexpr (!sanitized || only == 3) learner_case<srl::AgentOf<L, srl::q4_12, 2, 3, 2>, Lanes3>(seed + 3);
+    if constexpr (only == 0) learner_case<srl::AgentOf<L, double, 2, 3, 2>, Lanes>(seed);
+    if constexpr (only == 1) learner_case<srl::AgentOf<L, float, 2, 3, 2>, Lanes>(seed + 1);
+    if constexpr (only == 2) learner_case<srl::AgentOf<L, srl::q16_16, 2, 3, 2>, Lanes>(seed + 2);
+    if constexpr (only == 3) learner_case<srl::AgentOf<L, srl::q4_12, 2, 3, 2>, Lanes>(seed + 3);
 }
 
-TEST_CASE("SSRL: each lane is its Agent", "[population]") { six_learners_case<srl::LearnerId::SSRL, 1, 3, 8, 16>(100); }
-TEST_CASE("SURL: each lane is its Agent", "[population]") { six_learners_case<srl::LearnerId::SURL, 3, 8, 16, 1>(200); }
-TEST_CASE("SNRL: each lane is its Agent", "[population]") { six_learners_case<srl::LearnerId::SNRL, 8, 16, 1, 3>(300); }
-TEST_CASE("REINFORCE S: each lane is its Agent", "[population]") {
-    six_learners_case<srl::LearnerId::ReinforceS, 16, 1, 3, 8>(400);
-}
-TEST_CASE("REINFORCE U: each lane is its Agent", "[population]") {
-    six_learners_case<srl::LearnerId::ReinforceU, 1, 3, 8, 16>(500);
-}
-TEST_CASE("REINFORCE N: each lane is its Agent", "[population]") {
-    six_learners_case<srl::LearnerId::ReinforceN, 3, 8, 16, 1>(600);
-}
+TEST_CASE("SSRL: each lane is its Agent", "[population]") { sanitized_case<srl::LearnerId::SSRL, 1>(100); }
+TEST_CASE("SURL: each lane is its Agent", "[population]") { sanitized_case<srl::LearnerId::SURL, 3>(200); }
+TEST_CASE("SNRL: each lane is its Agent", "[population]") { sanitized_case<srl::LearnerId::SNRL, 8>(300); }
+TEST_CASE("REINFORCE S: each lane is its Agent", "[population]") { sanitized_case<srl::LearnerId::ReinforceS, 16>(400); }
+TEST_CASE("REINFORCE U: each lane is its Agent", "[population]") { sanitized_case<srl::LearnerId::ReinforceU, 3>(500); }
+TEST_CASE("REINFORCE N: each lane is its Agent", "[population]") { sanitized_case<srl::LearnerId::ReinforceN, 8>(600); }
+#endif
 
 TEST_CASE("SSRL 6x7x6, the paper's largest network: each lane is its Agent", "[population]") {
     const RunOptions o = spoiling(srl_test::sized(20000, 1000));
