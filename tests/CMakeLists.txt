@@ -97,6 +97,8 @@ srl_add_catch_test(test_loader test_loader.cpp LIBS srl_host_data)
 # (docs/RELIABILITY.md, "Files and the command line").
 srl_add_catch_test(test_cli_files test_cli_files.cpp LIBS srl_host_data srl_host_experiment)
 srl_add_catch_test(test_cli_io test_cli_io.cpp LIBS srl_io)
+# The replication's runs in lockstep (host::run_tasks on srl::Population) against one Agent per run.
+srl_add_catch_test(test_experiment_batch test_experiment_batch.cpp LIBS srl_host_data srl_host_experiment)
 # The precision study's quantized-storage model and its parts (host/experiment/precision.hpp):
 # plain double arithmetic and the shared part envelope, so Release only (not even built under
 # the sanitizers).

@@ -21,6 +21,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -200,25 +201,40 @@ int run_grid(const char* tool, const GridOptions& o, const GridJob& job) {
     // The workers compute; one writer thread puts each finished task's part on the disk
     // (fsync included) behind them.
     host::BackgroundWriter writer;
+    // Each pool task is a batch of runs of one network shape, computed in lockstep
+    // (host::run_tasks: every run's results are those of its own Agent).
+    const std::vector<std::vector<std::size_t>> batches = host::batches(mine, todo);
+    std::atomic<std::size_t> runs_done{0};
+    const auto batch_label = [&](std::size_t n) {
+        const std::vector<std::size_t>& b = batches[n];
+        std::string label = task_label(mine[b.front()]);
+        if (b.size() > 1) label += " and " + std::to_string(b.size() - 1) + " more runs";
+        return label;
+    };
     host::TaskPool pool(
-        todo.size(),
+        batches.size(),
         [&](std::size_t n, std::string& why) {
-            const std::size_t i = todo[n];
-            auto r = host::run_task(config, mine[i].dataset, mine[i].run, &why);
+            const std::vector<std::size_t>& b = batches[n];
+            std::vector<TaskId> tasks;
+            for (const std::size_t i : b) tasks.push_back(mine[i]);
+            auto r = host::run_tasks(config, tasks, &why);
             if (!r) return false;
-            if (!writer.put((parts / host::part_name(mine[i].dataset, mine[i].run)).string(),
-                            host::encode_part(hash, *r))) {
-                why = "not written: " + writer.error();
-                return false;
+            for (std::size_t k = 0; k < b.size(); ++k) {
+                const std::size_t i = b[k];
+                if (!writer.put((parts / host::part_name(mine[i].dataset, mine[i].run)).string(),
+                                host::encode_part(hash, (*r)[k]))) {
+                    why = "not written: " + writer.error();
+                    return false;
+                }
+                results[i] = std::move((*r)[k]);
+                ++runs_done;
             }
-            results[i] = std::move(r);
             return true;
         },
-        [&](std::size_t n) { return task_label(mine[todo[n]]); });
+        batch_label);
 
-    const PoolRun ran = run_pool(tool, pool, writer, threads, todo.size(), mine.size(), already,
-                                 o.trials * learner_total, parts.string(),
-                                 [&](std::size_t n) { return task_label(mine[todo[n]]); });
+    const PoolRun ran = run_pool(tool, pool, writer, threads, batches.size(), mine.size(), already,
+                                 o.trials * learner_total, parts.string(), batch_label, [&] { return runs_done.load(); });
     const double wall = ran.wall_seconds;
     const std::size_t started_threads = ran.threads_started;
     const std::size_t done = already + writer.written();

@@ -292,8 +292,10 @@ bool prepare_parts(const char* tool, const fs::path& parts) {
 // ---------------------------------------------------------------- the workers
 PoolRun run_pool(const char* tool, host::TaskPool& pool, host::BackgroundWriter& writer, std::size_t threads,
                  std::size_t todo, std::size_t total, std::size_t already, std::size_t trials_per_task,
-                 const std::string& parts_dir, const std::function<std::string(std::size_t)>& label) {
+                 const std::string& parts_dir, const std::function<std::string(std::size_t)>& label,
+                 const std::function<std::size_t()>& runs_done) {
     PoolRun run;
+    const auto completed = [&] { return runs_done ? runs_done() : pool.done(); };
     const std::string stopped = std::string("\n") + tool + ": stopped at once: the runs completed so far are kept in " +
                                 parts_dir + "; run the same command again to resume\n";
     const auto t0 = std::chrono::steady_clock::now();
@@ -320,10 +322,10 @@ PoolRun run_pool(const char* tool, host::TaskPool& pool, host::BackgroundWriter&
                                           : "the " + std::to_string(now.size()) + " running run" +
                                                 (now.size() == 1 ? "" : "s") + " to finish (" + running + ")")
                           << "; press Ctrl-C again to stop at once (their work is lost, the "
-                          << already + pool.done() << " completed runs are kept)" << std::endl;
+                          << already + completed() << " completed runs are kept)" << std::endl;
             }
             if (!run.interrupted && std::chrono::steady_clock::now() - last_shown >= std::chrono::milliseconds(250)) {
-                progress.show(already + pool.done());
+                progress.show(already + completed());
                 last_shown = std::chrono::steady_clock::now();
             }
             std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -63,9 +63,12 @@ struct PoolRun {
 /// (`label(n)` for the pool's task n), the second ends the process at once with a message
 /// pointing at `parts_dir`. Returns when every worker has returned and `writer` has written
 /// everything it was given (or has failed).
+/// `runs_done`, when given, counts the completed runs (a pool task that computes several runs
+/// at once); otherwise each pool task is one run.
 PoolRun run_pool(const char* tool, host::TaskPool& pool, host::BackgroundWriter& writer, std::size_t threads,
                  std::size_t todo, std::size_t total, std::size_t already, std::size_t trials_per_task,
-                 const std::string& parts_dir, const std::function<std::string(std::size_t)>& label);
+                 const std::string& parts_dir, const std::function<std::string(std::size_t)>& label,
+                 const std::function<std::size_t()>& runs_done = nullptr);
 
 // ---------------------------------------------------------------- the report
 /// A Python script that draws a command's report from its CSVs.

@@ -27,7 +27,9 @@ foreach(SRL_SCALAR_NAME SRL_SCALAR_TYPE IN ZIP_LISTS _names _types)
     configure_file(src/run_scalar.cpp.in "${_src}" @ONLY)
     # -O1: half of -O3's compile time (7.7 s of 14.8 s), 8 % slower runs; on x86-64 the level does not
     # change a double's result (SSE2, no contraction: -O1 and -O3 write byte-identical CSVs)
-    set_source_files_properties("${_src}" PROPERTIES COMPILE_OPTIONS -O1)
+    # The extra learners' Population runs the baseline (SSE2) code only: the dispatch to AVX2 and
+    # AVX-512 would triple their compile time, for the studies' runs, not the default grid's
+    set_source_files_properties("${_src}" PROPERTIES COMPILE_OPTIONS -O1 COMPILE_DEFINITIONS SRL_EXPERIMENT_DISPATCH=0)
     list(APPEND _run_sources "${_src}")
     string(APPEND _extra_list " SRL_EXTRA_SCALAR(${SRL_SCALAR_NAME}, ${SRL_SCALAR_TYPE})")
   endif()
@@ -70,4 +72,9 @@ add_library(srl_host_experiment STATIC
   "${_hash_header}")
 target_include_directories(srl_host_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src "${CMAKE_CURRENT_BINARY_DIR}/generated")
-target_link_libraries(srl_host_experiment PUBLIC srl_host_data srl::srl Threads::Threads PRIVATE srl_warnings)
+target_link_libraries(srl_host_experiment PUBLIC srl_host_data srl::srl Threads::Threads PRIVATE srl_host_simd srl_warnings)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  # under the sanitizers the baseline code only (the same results; the vector code is the
+  # release build's, checked there by test_population_simd and the replication tests)
+  target_compile_definitions(srl_host_experiment PRIVATE SRL_EXPERIMENT_DISPATCH=0)
+endif()

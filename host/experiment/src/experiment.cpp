@@ -65,6 +65,20 @@ std::vector<TaskId> grid(std::size_t runs) {
     return tasks;
 }
 
+std::vector<std::vector<std::size_t>> batches(const std::vector<TaskId>& tasks, const std::vector<std::size_t>& todo) {
+    std::vector<std::vector<std::size_t>> out;
+    for (const Shape shape : all_shapes) {
+        bool started = false;  // a batch of this shape is open
+        for (const std::size_t i : todo) {
+            if (tasks[i].dataset.shape != shape) continue;
+            if (!started || out.back().size() == population_lanes) out.emplace_back();
+            started = true;
+            out.back().push_back(i);
+        }
+    }
+    return out;
+}
+
 std::vector<TaskId> shard_slice(const std::vector<TaskId>& all, std::size_t shard, std::size_t shards) {
     std::vector<TaskId> mine;
     for (std::size_t t = 0; t < all.size(); ++t)
@@ -286,43 +300,74 @@ std::uint64_t agent_seed(std::uint64_t seed, DataSetId dataset, std::size_t run)
     return mix.next();
 }
 
-std::optional<TaskResult> run_task(const ExperimentConfig& config, DataSetId dataset, std::size_t run,
-                                   std::string* error) {
-    TaskResult result;
-    result.dataset = dataset;
-    result.run = run;
+std::optional<std::vector<TaskResult>> run_tasks(const ExperimentConfig& config, const std::vector<TaskId>& tasks,
+                                                 std::string* error) {
+    const auto where = [&](const TaskId& task) {
+        return std::string(to_string(task.dataset.arm)) + " " + std::string(to_string(task.dataset.shape)) + " run " +
+               std::to_string(task.run);
+    };
     const ScalarEntry* scalar = find_scalar(config.scalar);
     if (scalar == nullptr) {
         if (error) *error = "unknown scalar type '" + config.scalar + "'";
         return std::nullopt;
     }
-    const Dataset data = generate(dataset.arm, dataset.shape, config.trials, config.seed, run);
-    const std::uint64_t seed = agent_seed(config.seed, dataset, run);
-    std::vector<double> rewards(data.rows());
-    result.learners.resize(config.learners.size());
-    for (std::size_t l = 0; l < config.learners.size(); ++l) {
-        const LearnerChoice& choice = config.learners[l];
-        const LearnerRun run_learner = choice.id < host_learner_count ? runner(*scalar, choice.id) : nullptr;
-        std::string why;
-        if (run_learner == nullptr) {
-            why = "learner " + choice.label + " is not built for scalar " + config.scalar;
-        } else if (run_learner(data, seed, choice.switch_at, rewards, &why)) {
-            LearnerResult& lr = result.learners[l];
-            for (std::size_t w = 0; w < window_count; ++w)
-                lr.windows[w] = detail::window_stats(rewards, window_bounds(static_cast<Window>(w), data.rows()));
-            lr.rewards.resize(rewards.size());
-            for (std::size_t t = 0; t < rewards.size(); ++t)
-                lr.rewards[t] = static_cast<std::uint32_t>(std::lround(rewards[t] * reward_quantum));
-            continue;
-        } else {
-            why = choice.label + ", " + why;
-        }
+    bool one_shape = !tasks.empty() && tasks.size() <= population_lanes;
+    for (const TaskId& t : tasks) one_shape = one_shape && t.dataset.shape == tasks.front().dataset.shape;
+    if (!one_shape) {
         if (error)
-            *error = std::string(to_string(dataset.arm)) + " " + std::string(to_string(dataset.shape)) + " run " +
-                     std::to_string(run) + ": " + why;
+            *error = "run_tasks: " + std::to_string(tasks.size()) + " tasks (1 to " + std::to_string(population_lanes) +
+                     ", all of one shape)";
         return std::nullopt;
     }
-    return result;
+    const std::size_t n = tasks.size();
+    std::vector<Dataset> data;
+    std::vector<const Dataset*> lanes;
+    std::vector<std::uint64_t> seeds;
+    data.reserve(n);
+    for (const TaskId& t : tasks) {
+        data.push_back(generate(t.dataset.arm, t.dataset.shape, config.trials, config.seed, t.run));
+        seeds.push_back(agent_seed(config.seed, t.dataset, t.run));
+    }
+    for (const Dataset& d : data) lanes.push_back(&d);
+    std::vector<TaskResult> results(n);
+    for (std::size_t l = 0; l < n; ++l) {
+        results[l].dataset = tasks[l].dataset;
+        results[l].run = tasks[l].run;
+        results[l].learners.resize(config.learners.size());
+    }
+    std::vector<std::vector<double>> rewards(n, std::vector<double>(config.trials));
+    for (std::size_t c = 0; c < config.learners.size(); ++c) {
+        const LearnerChoice& choice = config.learners[c];
+        const LearnerRun run_learner = choice.id < host_learner_count ? runner(*scalar, choice.id) : nullptr;
+        if (run_learner == nullptr) {
+            if (error) *error = where(tasks[0]) + ": learner " + choice.label + " is not built for scalar " + config.scalar;
+            return std::nullopt;
+        }
+        LaneError failed;
+        if (!run_learner(lanes.data(), seeds.data(), n, choice.switch_at, rewards.data(), &failed)) {
+            if (error)
+                *error = where(tasks[failed.lane]) + ": " + choice.label + ", trial " + std::to_string(failed.trial) +
+                         ": " + to_string(failed.status);
+            return std::nullopt;
+        }
+        for (std::size_t l = 0; l < n; ++l) {
+            LearnerResult& lr = results[l].learners[c];
+            const std::vector<double>& r = rewards[l];
+            for (std::size_t w = 0; w < window_count; ++w)
+                lr.windows[w] = detail::window_stats(r, window_bounds(static_cast<Window>(w), r.size()));
+            lr.rewards.resize(r.size());
+            for (std::size_t t = 0; t < r.size(); ++t)
+                lr.rewards[t] = static_cast<std::uint32_t>(std::lround(r[t] * reward_quantum));
+        }
+    }
+    return results;
+}
+
+std::optional<TaskResult> run_task(const ExperimentConfig& config, DataSetId dataset, std::size_t run,
+                                   std::string* error) {
+    std::optional<std::vector<TaskResult>> one = run_tasks(config, {TaskId{dataset, run}}, error);
+    if (!one) return std::nullopt;
+    return std::move(one->front());
 }
 
 }  // namespace srl::host

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Internal: one learner's trial loop over one data set, templated on the scalar type, the rule
+// Internal: one learner's trial loop over several runs' data sets in lockstep (srl::Population), templated on the scalar type, the rule
 // and the noise level, and the tables of those loops that the experiment runs (experiment.cpp).
 // The paper's learners (learners.def) are instantiated for each scalar of scalars.def in a
 // translation unit of its own, run_<scalar>.cpp; the extra learners (extra_learners.def: the
@@ -10,7 +10,9 @@
 
 #include <srl/host/dataset.hpp>
 #include <srl/host/experiment.hpp>
+#include <srl/host/simd.hpp>
 #include <srl/learners.hpp>
+#include <srl/population.hpp>
 #include <srl/srl.hpp>
 
 #include "srl_extra_scalars.hpp"  // generated: SRL_EXTRA_SCALARS, the scalars of SRL_EXTRA_LEARNER_SCALARS
@@ -19,12 +21,25 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace srl::host::detail {
+
+/// The scalars whose Population runs in vector registers (float, double): their trial loops are
+/// compiled for SSE2, AVX2 and AVX-512 and dispatched at run time (host/simd). Fixed point draws
+/// its noise lane by lane and runs the baseline code only.
+/// SRL_EXPERIMENT_DISPATCH=0 (host/experiment/CMakeLists.txt: the extra learners' translation
+/// units, sanitizer builds) compiles the baseline only: the same results, a third of the
+/// compile time.
+#if !defined(SRL_EXPERIMENT_DISPATCH)
+#define SRL_EXPERIMENT_DISPATCH 1
+#endif
+template <class T>
+inline constexpr bool vector_dispatch = SRL_EXPERIMENT_DISPATCH != 0 && srl::detail::lanes::vector_floating<T>;
 
 template <class T> T to_scalar(double x) noexcept {
     if constexpr (std::is_floating_point_v<T>) {
@@ -44,51 +59,87 @@ inline WindowStats window_stats(const std::vector<double>& r, WindowBounds b) {
     return {mean, b.end - b.begin > 1 ? std::sqrt(ss / (n - 1)) : 0.0};
 }
 
-template <class AgentType>
-bool run_trials(AgentType& agent, const Dataset& data, std::vector<double>& rewards, std::string* error) {
+/// Lanes runs of one learner in lockstep (srl::Population, each lane bit for bit the Agent of
+/// its seed): lane l < n runs over *data[l] with the agents' seed seeds[l] (a hybrid switching
+/// at `switch_at`), rewards[l][t] receiving trial t's reward; the lanes from n up repeat lane 0
+/// (their results are dropped). On a refused step returns false with the lane in `failed`.
+template <class AgentType, std::size_t Lanes>
+bool run_population(const Dataset* const* data, const std::uint64_t* seeds, std::size_t n, std::uint64_t switch_at,
+                    std::vector<double>* rewards, LaneError* failed) {
     using T = typename AgentType::scalar_type;
     using tr = scalar_traits<T>;
-    typename AgentType::state_type state{};
-    typename AgentType::action_type target{};
-    for (std::size_t t = 0; t < data.rows(); ++t) {
-        const double* in = data.input_row(t);
-        const double* tg = data.target_row(t);
-        for (std::size_t i = 0; i < state.size(); ++i) state[i] = to_scalar<T>(in[i]);
-        for (std::size_t j = 0; j < target.size(); ++j) target[j] = to_scalar<T>(tg[j]);
-        const auto& action = agent.act(state);
-        const T r = srl::reward(target, action);
-        const Status s = agent.learn(r);
-        if (agent.status() != Status::ok || s != Status::ok) {
-            if (error) *error = std::string("trial ") + std::to_string(t) + ": " + to_string(agent.status());
-            return false;
-        }
-        rewards[t] = tr::to_double(r);
+    using P = Population<AgentType, Lanes>;
+    std::array<std::uint64_t, Lanes> lane_seeds{};
+    std::array<const Dataset*, Lanes> lane_data{};
+    for (std::size_t l = 0; l < Lanes; ++l) {
+        lane_seeds[l] = seeds[l < n ? l : 0];
+        lane_data[l] = data[l < n ? l : 0];
     }
-    return true;
+    std::unique_ptr<P> pop;  // tens of KiB: on the heap, not on a worker's stack
+    if constexpr (AgentType::hybrid) {
+        pop = std::make_unique<P>(Params<T>{}, lane_seeds, switch_at);
+    } else {
+        (void)switch_at;
+        pop = std::make_unique<P>(Params<T>{}, lane_seeds);
+    }
+    const std::size_t rows = lane_data[0]->rows();
+    std::array<typename AgentType::state_type, Lanes> states{};
+    std::array<typename AgentType::action_type, Lanes> targets{};
+    std::array<T, Lanes> r{};
+    std::size_t t = 0;
+    bool ok = true;
+    const auto trials = [&] {
+        for (; t < rows; ++t) {
+            for (std::size_t l = 0; l < Lanes; ++l) {
+                const double* in = lane_data[l]->input_row(t);
+                const double* tg = lane_data[l]->target_row(t);
+                for (std::size_t i = 0; i < AgentType::inputs; ++i) states[l][i] = to_scalar<T>(in[i]);
+                for (std::size_t j = 0; j < AgentType::outputs; ++j) targets[l][j] = to_scalar<T>(tg[j]);
+            }
+            const auto& actions = pop->act(states);
+            bool acted = true;
+            for (std::size_t l = 0; l < Lanes; ++l) acted = acted && pop->status(l) == Status::ok;
+            if (!acted) {
+                ok = false;
+                return;
+            }
+            for (std::size_t l = 0; l < Lanes; ++l) r[l] = srl::reward(targets[l], actions[l]);
+            if (pop->learn(r) != Status::ok) {
+                ok = false;
+                return;
+            }
+            for (std::size_t l = 0; l < n; ++l) rewards[l][t] = tr::to_double(r[l]);
+        }
+    };
+    if constexpr (vector_dispatch<T>) {
+        simd::run(trials);  // the lane loops on AVX2 or AVX-512 where the CPU has them
+    } else {
+        trials();
+    }
+    if (ok) return true;
+    for (std::size_t l = 0; l < Lanes; ++l) {
+        if (pop->status(l) != Status::ok) {
+            *failed = {l < n ? l : 0, t, pop->status(l)};
+            break;
+        }
+    }
+    return false;
 }
 
-/// One learner over `data` with the agents' seed `agent_seed`; a hybrid schedule switches at
-/// `switch_at` (the others ignore it). rewards[t] receives trial t's reward.
-template <class AgentType>
-bool run_learner(const Dataset& data, std::uint64_t agent_seed, std::uint64_t switch_at, std::vector<double>& rewards,
-                 std::string* error) {
-    using T = typename AgentType::scalar_type;
-    if constexpr (AgentType::hybrid) {
-        AgentType agent(Params<T>{}, agent_seed, switch_at);
-        return run_trials(agent, data, rewards, error);
-    } else {
-        AgentType agent(Params<T>{}, agent_seed);
-        return run_trials(agent, data, rewards, error);
-    }
+/// The runner of Agent type A: a Population of population_lanes lanes.
+template <class A>
+bool run_learner(const Dataset* const* data, const std::uint64_t* seeds, std::size_t n, std::uint64_t switch_at,
+                 std::vector<double>* rewards, LaneError* failed) {
+    return run_population<A, population_lanes>(data, seeds, n, switch_at, rewards, failed);
 }
 
 template <class T, Rule R, Noise N>
-bool run_rule(const Dataset& data, std::uint64_t agent_seed, std::uint64_t switch_at, std::vector<double>& rewards,
-              std::string* error) {
-    switch (data.shape()) {
+bool run_rule(const Dataset* const* data, const std::uint64_t* seeds, std::size_t n, std::uint64_t switch_at,
+              std::vector<double>* rewards, LaneError* failed) {
+    switch (data[0]->shape()) {
 #define SRL_SHAPE(in, hidden, outputs)                                                                       \
     case Shape::s##in##x##outputs:                                                                           \
-        return run_learner<Agent<T, in, hidden, outputs, R, N>>(data, agent_seed, switch_at, rewards, error);
+        return run_learner<Agent<T, in, hidden, outputs, R, N>>(data, seeds, n, switch_at, rewards, failed);
 #include <srl/host/datasets.def>
     }
     return false;

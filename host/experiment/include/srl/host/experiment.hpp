@@ -167,26 +167,45 @@ struct TaskResult {
 };
 
 class Dataset;
-/// A learner's trial loop over one data set (internal: run_learners.hpp).
-using LearnerRun = bool (*)(const Dataset& data, std::uint64_t agent_seed, std::uint64_t switch_at,
-                            std::vector<double>& rewards, std::string* error);
+/// The runs of one learner computed together, in the lanes of one srl::Population (each lane bit
+/// for bit the single Agent of its run): at most this many runs of a data set per batch.
+inline constexpr std::size_t population_lanes = 16;
+/// Where a batch's lane was refused: its lane, trial and status.
+struct LaneError {
+    std::size_t lane = 0;
+    std::size_t trial = 0;
+    Status status = Status::ok;
+};
+/// A learner's trial loop over n <= population_lanes runs' data sets data[0..n) with the agents'
+/// seeds seeds[0..n) (internal: run_learners.hpp); rewards[l] (rows() long) receives lane l's.
+using LearnerRun = bool (*)(const Dataset* const* data, const std::uint64_t* seeds, std::size_t n,
+                            std::uint64_t switch_at, std::vector<double>* rewards, LaneError* failed);
+
+/// One task of the grid: run `run` of a data set.
+struct TaskId {
+    DataSetId dataset;
+    std::size_t run;
+};
 
 /// The agents' seed of run `run` of a data set: derived from the data stream of this (data set,
 /// run), the same for every learner (and every study of the same seed).
 std::uint64_t agent_seed(std::uint64_t seed, DataSetId dataset, std::size_t run) noexcept;
 
-/// Runs the configuration's learners on run `run` of the data set. On a learner error
-/// (a rejected step) returns nullopt and sets `error`.
+/// Runs the configuration's learners on the tasks (at most population_lanes, all of one network
+/// shape: each learner's runs in lockstep, the results those of one Agent per run), in the order
+/// given. On a learner error (a rejected step) returns nullopt and sets `error`, naming the run.
+std::optional<std::vector<TaskResult>> run_tasks(const ExperimentConfig& config, const std::vector<TaskId>& tasks,
+                                                 std::string* error);
+/// run_tasks for one run.
 std::optional<TaskResult> run_task(const ExperimentConfig& config, DataSetId dataset, std::size_t run,
                                    std::string* error);
 
 /// The tasks of the grid in canonical order (data set major, then run), and the
 /// deterministic shard slice: task t belongs to shard (t mod N).
-struct TaskId {
-    DataSetId dataset;
-    std::size_t run;
-};
 std::vector<TaskId> grid(std::size_t runs);
+/// The tasks `todo` (indices into `tasks`) in batches for run_tasks: indices of one network shape
+/// (both arms), at most population_lanes each, in the order given within each shape.
+std::vector<std::vector<std::size_t>> batches(const std::vector<TaskId>& tasks, const std::vector<std::size_t>& todo);
 std::vector<TaskId> shard_slice(const std::vector<TaskId>& all, std::size_t shard, std::size_t shards);
 
 // ---- part files: one completed task, written atomically, verified on read
