@@ -515,26 +515,29 @@ def wait_for_parts(folder, n, proc, timeout=300):
 
 
 def group_interrupt():
-    # a run of about 0.3 s in release builds (10 to 20 times slower under the sanitizers): the
-    # second Ctrl-C must come while one is still running
-    trials = 10000 if SANITIZED else 100000
+    # srl replicate computes the runs of one network shape in batches of up to 16 (both arms):
+    # 9 runs per data set make 18 per shape, two batches of 16 and 2, six in all. A batch of about
+    # 0.3 s in release builds (10 to 20 times slower under the sanitizers): the second Ctrl-C
+    # must come while one is still running
+    trials = 2000 if SANITIZED else 20000
     d = fresh("interrupt")
-    cmd = [SRL, "replicate", "--runs", "1", "--trials", trials, "--threads", "1", "--no-report", "--out", d]
+    cmd = [SRL, "replicate", "--runs", "9", "--trials", trials, "--threads", "1", "--no-report", "--out", d]
+    ends = [16, 18, 34, 36, 52, 54]  # the part counts at the end of each batch
 
-    # one Ctrl-C: the running run is finished and kept, and the line says which it is
+    # one Ctrl-C: the running batch is finished and kept, and the line says which runs it holds
     a = Watched(cmd)
     check(wait_for_parts(d, 1, a.p), "a first part was written")
     a.p.send_signal(signal.SIGINT)
     rc, err = a.finish()
     check(rc == 130, f"one Ctrl-C: exit {rc}")
-    waited = "waiting for the 1 running run to finish (" in err
+    waited = "waiting for the running runs to finish (" in err and " more runs)" in err
     check(waited or "waiting for the workers to stop" in err, f"the line says what it waits for: {err!r}")
     check("Ctrl-C again" in err, f"and how to stop at once: {err!r}")
     k = count_parts(d)
-    check(k == (2 if waited else 1), f"{k} parts after one Ctrl-C")
-    check(f"interrupted: {k} of 6 runs are complete" in err, f"the count of complete runs: {err!r}")
+    check(k in ends[:-1], f"{k} parts after one Ctrl-C (whole batches: {ends})")
+    check(f"interrupted: {k} of 54 runs are complete" in err, f"the count of complete runs: {err!r}")
 
-    # two Ctrl-C: the second stops at once, without the running run
+    # two Ctrl-C: the second stops at once, without the running batch
     b = Watched(cmd)
     check(wait_for_parts(d, k + 1, b.p), "one more part was written")
     b.p.send_signal(signal.SIGINT)
@@ -545,11 +548,11 @@ def group_interrupt():
     rc, err = b.finish()
     check(rc == 130, f"two Ctrl-C: exit {rc}")
     check("stopped at once" in err, f"the second Ctrl-C says it stopped: {err!r}")
-    check(count_parts(d) == at_second, f"the running run was not waited for: {count_parts(d)} parts, {at_second} before")
+    check(count_parts(d) == at_second, f"the running batch was not waited for: {count_parts(d)} parts, {at_second} before")
 
     # every part on disk is valid: the same command resumes from all of them and recomputes none
     p = run(cmd[:7] + ["2"] + cmd[8:], expect=0, what="resume after the interrupts")
-    check(f"resuming: {at_second} of 6" in p.stderr and "recomputing" not in p.stderr,
+    check(f"resuming: {at_second} of 54" in p.stderr and "recomputing" not in p.stderr,
           f"every part on disk is reused: {p.stderr!r}")
 
 
@@ -588,8 +591,9 @@ def group_memory():
     p = replicate(d, trials=100000000, extra=["--threads", "2"], expect=1, preexec_fn=limits(address_space=1 << 30))
     check("out of memory" in p.stderr and "run 0" in p.stderr, f"out of memory is reported: {p.stderr!r}")
     # threads that cannot start (24 stacks of 256 MiB do not fit in 2 GiB): the others do the work
+    # (64 runs per data set: 128 per network shape, 24 batches of 16, one per thread asked for)
     d = fresh("threads")
-    p = replicate(d, runs=4, trials=2, extra=["--threads", "24"], expect=0,
+    p = replicate(d, runs=64, trials=2, extra=["--threads", "24"], expect=0,
                   preexec_fn=limits(address_space=2 << 30, stack=256 << 20))
     check("cannot start worker thread" in p.stderr, f"the missing threads are noted: {p.stderr!r}")
     threads = load_json(os.path.join(d, "manifest.json")).get("options", {}).get("threads", 0)

@@ -319,8 +319,10 @@ PoolRun run_pool(const char* tool, host::TaskPool& pool, host::BackgroundWriter&
                 progress.end_line();
                 std::cerr << tool << ": interrupted: waiting for "
                           << (now.empty() ? std::string("the workers to stop")
-                                          : "the " + std::to_string(now.size()) + " running run" +
-                                                (now.size() == 1 ? "" : "s") + " to finish (" + running + ")")
+                                          : (runs_done ? std::string("the running runs")  // batches: the labels name them
+                                                       : "the " + std::to_string(now.size()) + " running run" +
+                                                             (now.size() == 1 ? "" : "s")) +
+                                                " to finish (" + running + ")")
                           << "; press Ctrl-C again to stop at once (their work is lost, the "
                           << already + completed() << " completed runs are kept)" << std::endl;
             }
