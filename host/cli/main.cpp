@@ -9,11 +9,21 @@
 
 #include <exception>
 #include <iostream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <new>
 #include <string>
 
 int main(int argc, char** argv) {
     using namespace srl::cli;
+#if defined(__GLIBC__)
+    // The grid's workers allocate and free buffers of megabytes per batch (data sets, rewards,
+    // part files): from the heap rather than fresh mappings, which the kernel would fault in and
+    // zero page by page each time (a tenth of a replication's time).
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#endif
     try {
         CLI::App app{"srl: stochastic-synapse reinforcement learners - data sets, experiments and tools", "srl"};
         app.set_version_flag("--version", std::string("srl ") + srl::version::string);

@@ -2,17 +2,23 @@
 // The replication's result files, written from a complete, grid-ordered set of tasks.
 #include <srl/host/experiment.hpp>
 
-#include <cstdio>
+#include <charconv>
 #include <string>
 
 namespace srl::host {
 namespace {
 
-std::string format(const char* fmt, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return buf;
+// ',' and v as printf's "%.8f" (fixed) or "%.17g" (general) writes it: std::to_chars with a
+// precision is specified to give printf's characters, several times faster than snprintf on
+// the curves' million values.
+void append(std::string& out, double v, std::chars_format f, int precision) {
+    char buf[400];  // %.8f of the largest double has 309 digits before the point
+    buf[0] = ',';
+    const std::to_chars_result r = std::to_chars(buf + 1, buf + sizeof buf, v, f, precision);
+    out.append(buf, r.ptr);
 }
+void append_fixed8(std::string& out, double v) { append(out, v, std::chars_format::fixed, 8); }
+void append_g17(std::string& out, double v) { append(out, v, std::chars_format::general, 17); }
 
 // The tasks of one data set, in run order.
 std::vector<const TaskResult*> of_dataset(const std::vector<TaskResult>& results, DataSetId d) {
@@ -34,8 +40,10 @@ bool write_runs_csv(const std::string& path, const std::vector<std::string>& lea
             for (const TaskResult* t : tasks) {
                 out += std::string(to_string(d.arm)) + "," + std::string(to_string(d.shape)) + "," +
                        learners[l] + "," + std::to_string(t->run);
-                for (const WindowStats& w : t->learners[l].windows)
-                    out += "," + format("%.17g", w.mean) + "," + format("%.17g", w.sd);
+                for (const WindowStats& w : t->learners[l].windows) {
+                    append_g17(out, w.mean);
+                    append_g17(out, w.sd);
+                }
                 out += "\n";
             }
         }
@@ -68,13 +76,13 @@ bool write_curves_csv(const std::string& path, const std::vector<std::string>& l
         const std::string prefix = std::string(to_string(d.arm)) + "," + std::string(to_string(d.shape)) + ",";
         for (std::size_t t = 0; t < trials; ++t) {
             out += prefix + std::to_string(t);
-            for (std::size_t l = 0; l < learner_count; ++l) out += "," + format("%.8f", mean[l * trials + t]);
+            for (std::size_t l = 0; l < learner_count; ++l) append_fixed8(out, mean[l * trials + t]);
             for (std::size_t l = 0; l < learner_count; ++l) {
                 // trailing 100-trial moving average, summed afresh so no rounding drifts in
                 double s = 0;
                 const std::size_t from = t >= 99 ? t - 99 : 0;
                 for (std::size_t u = from; u <= t; ++u) s += mean[l * trials + u];
-                out += "," + format("%.8f", s / static_cast<double>(t - from + 1));
+                append_fixed8(out, s / static_cast<double>(t - from + 1));
             }
             out += "\n";
         }
@@ -108,8 +116,7 @@ bool write_run_curves_csv(const std::string& path, const std::vector<std::string
                     const std::size_t to = from + run_curve_bin < trials ? from + run_curve_bin : trials;
                     std::uint64_t sum = 0;
                     for (std::size_t t = from; t < to; ++t) sum += r[t];
-                    out += "," + format("%.8f", static_cast<double>(sum) / reward_quantum /
-                                                    static_cast<double>(to - from));
+                    append_fixed8(out, static_cast<double>(sum) / reward_quantum / static_cast<double>(to - from));
                 }
                 out += "\n";
             }

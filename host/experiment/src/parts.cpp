@@ -97,8 +97,18 @@ std::string encode_part(std::uint64_t hash, const TaskResult& r) {
             put_f64(b, w.mean);
             put_f64(b, w.sd);
         }
+    // the rewards, little-endian, written in place (a push_back per byte was a fifth of a
+    // replication's time outside the learners)
+    std::size_t at = b.size();
+    b.resize(at + r.learners.size() * trials * 4);
     for (const LearnerResult& l : r.learners)
-        for (std::size_t t = 0; t < trials; ++t) put(b, t < l.rewards.size() ? l.rewards[t] : 0U, 4);
+        for (std::size_t t = 0; t < trials; ++t, at += 4) {
+            const std::uint32_t v = t < l.rewards.size() ? l.rewards[t] : 0U;
+            b[at] = static_cast<char>(v & 0xFFU);
+            b[at + 1] = static_cast<char>((v >> 8) & 0xFFU);
+            b[at + 2] = static_cast<char>((v >> 16) & 0xFFU);
+            b[at + 3] = static_cast<char>(v >> 24);
+        }
     detail::seal(b);
     return b;
 }
