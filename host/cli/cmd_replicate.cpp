@@ -29,6 +29,7 @@
 #include <new>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -90,13 +91,36 @@ int finalize(const char* tool, const fs::path& out, const ExperimentConfig& conf
     std::string error;
     const std::vector<std::string> labels = host::learner_labels(config);
     try {
-        if (!host::write_runs_csv((out / "runs.csv").string(), labels, results, &error) ||
-            !host::write_curves_csv((out / "curves.csv").string(), labels, results, runs, config.trials, &error) ||
-            !host::write_run_curves_csv((out / "run_curves.csv").string(), labels, results, runs, config.trials,
-                                        &error)) {
-            std::cerr << tool << ": error: " << error << '\n';
+        // curves.csv, the largest, on a thread of its own beside the other two
+        std::string curves_error;
+        bool curves_ok = false;
+        bool curves_memory = false;
+        std::thread curves([&] {
+            try {
+                curves_ok = host::write_curves_csv((out / "curves.csv").string(), labels, results, runs, config.trials,
+                                                   &curves_error);
+            } catch (const std::bad_alloc&) {
+                curves_memory = true;
+            }
+        });
+        bool ok = false;
+        try {
+            ok = host::write_runs_csv((out / "runs.csv").string(), labels, results, &error) &&
+                 host::write_run_curves_csv((out / "run_curves.csv").string(), labels, results, runs, config.trials,
+                                            &error);
+        } catch (...) {
+            curves.join();
+            throw;
+        }
+        curves.join();
+        if (curves_memory) throw std::bad_alloc();
+        if (!ok || !curves_ok) {
+            std::cerr << tool << ": error: " << (ok ? curves_error : error) << '\n';
             return exit_failure;
         }
+    } catch (const std::system_error& e) {  // no thread for curves.csv
+        std::cerr << tool << ": error: cannot start a thread to write curves.csv: " << e.what() << '\n';
+        return exit_failure;
     } catch (const std::bad_alloc&) {
         std::cerr << tool << ": error: out of memory writing runs.csv, curves.csv and run_curves.csv of " << results.size()
                   << " runs of " << config.trials << " trials\n";
