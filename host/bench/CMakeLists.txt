@@ -24,3 +24,11 @@ target_link_libraries(srl_bench_population PRIVATE srl::srl srl_host_simd srl_ho
   CLI11::CLI11 srl_warnings)
 target_compile_definitions(srl_bench_population PRIVATE
   "SRL_BENCH_FLAGS=\"${_srl_bench_flags}\"" "SRL_BENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
+
+# srl_bench_grid: the default replication grid in memory on srl::Population (as srl replicate
+# computes it) and on one Agent per run, wall time on 2 threads; and the firmware's instruction
+# counts from docs/FOOTPRINT.md beside their targets (docs/PERFORMANCE.md, "The replication grid").
+add_executable(srl_bench_grid grid_main.cpp)
+target_link_libraries(srl_bench_grid PRIVATE srl::srl srl_host_simd srl_host_data srl_host_experiment CLI11::CLI11
+  Threads::Threads srl_warnings)
+target_compile_definitions(srl_bench_grid PRIVATE "SRL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
