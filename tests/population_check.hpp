@@ -44,6 +44,13 @@ template <class T> T bad_value(Feed& f) {
     return tr::from_double(pick % 2U == 0U ? -0.25 : 1.5);
 }
 
+/// The feeds of Lanes lanes: lane l's from seed base + l.
+inline std::vector<Feed> feeds(std::size_t lanes, std::uint64_t base) {
+    std::vector<Feed> f;
+    for (std::size_t l = 0; l < lanes; ++l) f.emplace_back(base + l);
+    return f;
+}
+
 /// Options of one run.
 struct RunOptions {
     int trials = 20000;
@@ -181,8 +188,7 @@ int run_pair(std::uint64_t seed_base, const RunOptions& opt, Step step = Step{})
         if (p.pop->status(l) != p.agents[l].status()) report("the construction's status differs in lane " + std::to_string(l));
     }
     check_snapshots(p, "after construction");
-    std::vector<Feed> feed;
-    for (std::size_t l = 0; l < Lanes; ++l) feed.emplace_back(seed_base * 31U + l);
+    std::vector<Feed> feed = feeds(Lanes, seed_base * 31U);
     int refusals = 0;
     for (int t = 0; t < opt.trials; ++t) {
         if (!trial(p, feed, opt, t, step, refusals)) break;

@@ -109,8 +109,7 @@ TEST_CASE("hybrid: a lane restored to a snapshot from before its switch, after i
     using A = srl::HybridN2S<double, 2, 3, 2>;
     constexpr std::size_t Lanes = 3;
     srl_test::Pair<A, Lanes> pair(srl::Params<double>{}, srl_test::lane_seeds<Lanes>(950), 20);
-    std::vector<srl_test::Feed> feed;
-    for (std::size_t l = 0; l < Lanes; ++l) feed.emplace_back(950 + l);
+    std::vector<srl_test::Feed> feed = srl_test::feeds(Lanes, 950);
     int refusals = 0;
     A::Snapshot early{};
     for (int t = 0; t < 40; ++t) {
@@ -168,8 +167,7 @@ template <class A, std::size_t Lanes> void range_case(std::uint64_t seed) {
         REQUIRE(pair.pop->restore(l, st) == srl::Status::ok);
     }
     srl_test::check_snapshots(pair, "after the restores");
-    std::vector<srl_test::Feed> feed;
-    for (std::size_t l = 0; l < Lanes; ++l) feed.emplace_back(seed + l);
+    std::vector<srl_test::Feed> feed = srl_test::feeds(Lanes, seed);
     int refusals = 0;
     int saturated_trials = 0;  // trials after which an even lane holds a value at +-B
     const F b = saturation_bound<A>();
@@ -196,8 +194,7 @@ TEST_CASE("a lane's snapshot loads into an Agent, and an Agent's into a lane; ba
     using A = srl::SSRL<double, 2, 3, 2>;
     constexpr std::size_t Lanes = 3;
     srl_test::Pair<A, Lanes> pair(srl::Params<double>{}, srl_test::lane_seeds<Lanes>(1100), 0);
-    std::vector<srl_test::Feed> feed;
-    for (std::size_t l = 0; l < Lanes; ++l) feed.emplace_back(1100 + l);
+    std::vector<srl_test::Feed> feed = srl_test::feeds(Lanes, 1100);
     int refusals = 0;
     for (int t = 0; t < 200; ++t) REQUIRE(srl_test::trial(pair, feed, RunOptions{}, t, srl_test::DirectStep{}, refusals));
 
