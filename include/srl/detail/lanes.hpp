@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include "config.hpp"
@@ -86,10 +87,20 @@ template <class U> SRL_ALWAYS_INLINE int lowest_bit(U x) noexcept {
 /// srl::math::exp (float, double): the kernels below have a vector form for it.
 template <class T> inline constexpr bool vector_floating = std::is_same_v<T, float> || std::is_same_v<T, double>;
 
+static_assert(sizeof(ziggurat::FastEntry) == 8 && offsetof(ziggurat::FastEntry, ws) == 4,
+              "srl::detail::lanes: ziggurat::FastEntry read as one 64-bit word");
+/// Where the first 4 bytes of a 64-bit word read from memory lie in it (ziggurat::FastEntry's k,
+/// ExpColumns<float>::Pair's bits): its low half, or (big-endian) its high half.
+#if defined(__BYTE_ORDER__) && defined(__ORDER_BIG_ENDIAN__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+inline constexpr unsigned first_half_shift = 32;
+#else
+inline constexpr unsigned first_half_shift = 0;
+#endif
+
 /// One step of the ziggurat's fast path for every lane, at position p of the lanes' streams of
-/// words (p < 32): each generator steps once, from `before` into g; value[l] is the deviate when the word fell inside
-/// its layer's rectangle (ziggurat::standard_normal<F>'s test), and bit p of missed[l] is set
-/// when it did not.
+/// words (p < 32): each generator steps once, from `before` into g (which may be `before`
+/// itself); value[l] is the deviate when the word fell inside its layer's rectangle
+/// (ziggurat::standard_normal<F>'s test), and bit p of missed[l] is set when it did not.
 template <class F, std::size_t Lanes>
 SRL_ALWAYS_INLINE void normal_fast(const Generators<Lanes>& before, Generators<Lanes>& g, std::size_t p,
                                    Lane<std::uint32_t, Lanes>& word, Lane<F, Lanes>& value,
@@ -106,18 +117,30 @@ SRL_ALWAYS_INLINE void normal_fast(const Generators<Lanes>& before, Generators<L
         g.s3[l] = s3;
         const std::uint32_t m = u >> 9;
         // the table indices as signed 32-bit values: what a vector gather takes
-        const std::uint32_t miss = m < ziggurat::thresholds.k[static_cast<std::int32_t>(u & 0xFFU)] ? 0U : 1U;
-        value[l] = static_cast<F>(m) * ziggurat::float_tables<F>.ws[static_cast<std::int32_t>(u & 0x1FFU)];
+        std::uint32_t k = 0;
+        F ws = 0;
+        if constexpr (std::is_same_v<F, float>) {
+            // float: the threshold and the abscissa side by side (ziggurat::FastEntry), one 64-bit gather
+            std::uint64_t entry = 0;
+            std::memcpy(&entry, &ziggurat::fast_table_float.e[static_cast<std::int32_t>(u & 0x1FFU)], sizeof entry);
+            k = static_cast<std::uint32_t>(entry >> first_half_shift);
+            const auto ws_bits = static_cast<std::uint32_t>(entry >> (32U - first_half_shift));
+            std::memcpy(&ws, &ws_bits, sizeof ws);
+        } else {
+            k = ziggurat::thresholds.k[static_cast<std::int32_t>(u & 0xFFU)];
+            ws = ziggurat::float_tables<F>.ws[static_cast<std::int32_t>(u & 0x1FFU)];
+        }
+        const std::uint32_t miss = m < k ? 0U : 1U;
+        value[l] = static_cast<F>(m) * ws;
         word[l] = u;
         missed[l] |= miss << p;
     }
 }
 
-/// The number of trailing zero bits of x (32 for 0).
-SRL_ALWAYS_INLINE unsigned trailing_zeros(std::uint32_t x) noexcept {
-    if (x == 0U) return 32U;
+/// The number of trailing zero bits of x != 0.
+SRL_ALWAYS_INLINE unsigned trailing_zeros64(std::uint64_t x) noexcept {
 #if defined(__GNUC__) || defined(__clang__)
-    return static_cast<unsigned>(__builtin_ctz(x));
+    return static_cast<unsigned>(__builtin_ctzll(x));
 #else
     unsigned i = 0;
     while (((x >> i) & 1U) == 0U) ++i;
@@ -125,80 +148,129 @@ SRL_ALWAYS_INLINE unsigned trailing_zeros(std::uint32_t x) noexcept {
 #endif
 }
 
-/// z[first + s][l], s < Count (at most 32): the next Count standard normals of lane l's
-/// generator, as Count calls of ziggurat::standard_normal<F> give them, for every lane; g ends
-/// where those calls leave each generator.
+/// The words standard_normals records beyond the Count that a lane whose words all hit takes:
+/// a lane that missed reads on into them before it needs the scalar sampler.
+inline constexpr std::size_t spare_words = 3;
+
+/// z[first + s][l], s < Count (Count + spare_words at most 64): the next Count standard normals
+/// of lane l's generator, as Count calls of ziggurat::standard_normal<F> give them, for every
+/// lane; g ends where those calls leave each generator.
 ///
 /// The fast path runs for all lanes at once, position by position along each lane's stream of
-/// words, recording each position's word, each generator after it and where words missed their
-/// rectangle. A lane whose Count words all hit (most lanes: about 1 word in 70 misses) has the
-/// fast path's values as its deviates. A lane that missed is then walked through by itself: at
-/// a miss it calls the slow path, ziggurat::detail::standard_normal_slow, with that word and the
-/// generator after it, which takes more words of the lane's stream; the draws that follow are
-/// the fast path's values from where the slow path left the stream (found by its generator
-/// among the recorded ones) up to the next miss, and the last draws, whose words lie beyond the
-/// recorded ones, ziggurat::standard_normal<F> itself. So no lane's slow path holds up the
-/// vector code of the other lanes.
+/// words (Count + spare_words of them), recording each position's word, its fast path value,
+/// where words missed their rectangle, and the generators after the last words. A lane whose
+/// first Count words all hit (most lanes: about 1 word in 70 misses) has the fast path's values
+/// as its deviates. A lane that missed is then read by itself as the slow path
+/// (ziggurat::detail::standard_normal_slow) reads its stream. Each of its missed words first
+/// gets the slow path's wedge test, y = f[i] + U (f[i+1] - f[i]) < e^(-x^2/2) with U from the
+/// next word, all of them without a branch between them; then, from the first miss: a hit is a
+/// draw (its fast path value), a miss whose wedge test accepts is a draw and takes the next word
+/// too, one that rejects takes two words and gives none (the slow path starts again with the
+/// word after). A miss in the base strip (the tail) or at the last recorded word (its U not
+/// recorded) calls the slow path itself, with that word and the generator after it; the draws
+/// whose words lie beyond the recorded ones are ziggurat::standard_normal<F> itself. So no
+/// lane's slow path holds up the vector code of the other lanes.
 template <class F, std::size_t Lanes, std::size_t Count, std::size_t N>
 void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, std::size_t first) noexcept {
     static_assert(vector_floating<F>, "srl::detail::lanes::standard_normals: float or double");
     static_assert(Lanes <= 64, "srl::detail::lanes::standard_normals: at most 64 lanes (a bit each)");
-    static_assert(Count >= 1 && Count <= 32 && Count <= N, "srl::detail::lanes::standard_normals: 1 to 32 draws");
+    constexpr std::size_t P = Count + spare_words;  // the recorded words of each lane
+    static_assert(Count >= 1 && P <= 64 && Count <= N, "srl::detail::lanes::standard_normals: 1 to 60 draws");
     using Bits = std::conditional_t<(Lanes <= 32), std::uint32_t, std::uint64_t>;
-    std::array<Generators<Lanes>, Count> after;  // after[p]: each generator after position p's word
-    std::array<Lane<std::uint32_t, Lanes>, Count> words;
-    Lane<std::uint32_t, Lanes> missed;  // bit p of missed[l]: lane l's word p missed
-    missed.fill(0U);
+    using t = ziggurat::detail::LayerRead<F>;
+    const Generators<Lanes> start = g;
+    std::array<Generators<Lanes>, spare_words + 1> ends;  // ends[e]: each generator after Count + e words
+    std::array<Lane<std::uint32_t, Lanes>, P> words;
+    std::array<Lane<F, Lanes>, spare_words> spare;  // the values of the words beyond the first Count
+    Lane<std::uint32_t, Lanes> low, high;  // bit p of low[l], p - 32 of high[l]: lane l's word p missed
+    low.fill(0U);
+    high.fill(0U);
     Lane<F, Lanes>* const out = z.data() + first;
-    normal_fast<F, Lanes>(g, after[0], 0, words[0], out[0], missed);
-    for (std::size_t p = 1; p < Count; ++p) normal_fast<F, Lanes>(after[p - 1], after[p], p, words[p], out[p], missed);
-    g = after[Count - 1];
-    Bits walk = 0;  // the lanes with a miss
-    for (std::size_t l = 0; l < Lanes; ++l) walk |= static_cast<Bits>(static_cast<Bits>(missed[l] != 0U) << l);
-    while (SRL_UNLIKELY(walk != 0U)) {
+    for (std::size_t p = 0; p < P; ++p) {
+        Lane<F, Lanes>& value = p < Count ? out[p] : spare[p - Count];
+        if (p < 32) {
+            normal_fast<F, Lanes>(g, g, p, words[p], value, low);
+        } else {
+            normal_fast<F, Lanes>(g, g, p - 32, words[p], value, high);
+        }
+        if (p + 1 >= Count) ends[p + 1 - Count] = g;
+    }
+    g = ends[0];
+    constexpr std::uint64_t counted = Count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << Count) - 1U;
+    Bits walk = 0;  // the lanes with a miss among their first Count words
+    for (std::size_t l = 0; l < Lanes; ++l) {
+        const std::uint64_t miss = low[l] | static_cast<std::uint64_t>(high[l]) << 32;
+        walk |= static_cast<Bits>(static_cast<Bits>((miss & counted) != 0U) << l);
+    }
+    if (SRL_LIKELY(walk == 0U)) return;
+    auto value_at = [&](std::size_t p, std::size_t l) noexcept { return p < Count ? out[p][l] : spare[p - Count][l]; };
+    constexpr std::uint64_t last = std::uint64_t{1} << (P - 1);
+    do {
         const auto l = static_cast<std::size_t>(lowest_bit(walk));
         walk &= static_cast<Bits>(walk - 1U);
-        const std::uint32_t miss = missed[l];
-        // draw s's word is at position p >= s, so out[s] is written only at or behind p; the
-        // draws before the first miss are right already
-        std::size_t p = trailing_zeros(miss);
+        const std::uint64_t miss = low[l] | static_cast<std::uint64_t>(high[l]) << 32;
+        // the wedge test of every missed word but the last (which has no recorded U)
+        std::uint64_t accept = 0U;
+        std::uint64_t special = last;  // where the slow path itself takes over (if the lane gets there)
+        for (std::uint64_t b = miss & ~last; b != 0U; b &= b - 1U) {
+            const unsigned p = trailing_zeros64(b);
+            const std::uint32_t i = words[p][l] & 0xFFU;
+            const F uniform = static_cast<F>((words[p + 1][l] >> 8) + 1U) * F(1.0 / 16777216.0);  // ziggurat::uniform_open01
+            const F x = value_at(p, l);  // the slow path's x: the fast path's value of this word
+            const F y = t::f(i) + uniform * (t::f(i + 1U) - t::f(i));
+            const std::uint64_t bit = std::uint64_t{1} << p;
+            accept |= y < math::exp(F(-0.5) * x * x) ? bit : 0U;
+            special |= i == 0U ? bit : 0U;
+        }
+        // the lane's stream from its first miss: s the draw, p the word (s <= p); at the top of
+        // the loop, word p is a miss and s < Count
+        std::size_t p = trailing_zeros64(miss);
         std::size_t s = p;
-        Xoshiro128ss gl = after[p].get(l);
+        Xoshiro128ss gl = start.get(l);
         for (;;) {
-            // position p missed: the slow path from its word
-            const ziggurat::detail::NormalDraw<F> d = ziggurat::detail::standard_normal_slow<F>(after[p].get(l), words[p][l]);
-            out[s++][l] = d.value;
-            gl = d.g;
-            // the position after the one where the slow path left the stream (Count: not among
-            // the next 8 recorded ones)
-            std::size_t next = Count;
-            for (std::size_t q = p + 1; q < Count && q <= p + 8; ++q) {
-                const Generators<Lanes>& a = after[q];
-                const bool here = a.s0[l] == gl.state(0) && a.s1[l] == gl.state(1) && a.s2[l] == gl.state(2) &&
-                                  a.s3[l] == gl.state(3);
-                next = here ? q + 1 : next;
+            const std::uint64_t bit = std::uint64_t{1} << p;
+            if (SRL_UNLIKELY((special & bit) != 0U)) {
+                // the slow path from word p, with the generator after it
+                if (p + 1 >= Count) {
+                    gl = ends[p + 1 - Count].get(l);
+                } else {
+                    for (std::size_t q = 0; q <= p; ++q) gl.next();
+                }
+                const ziggurat::detail::NormalDraw<F> d = ziggurat::detail::standard_normal_slow<F>(gl, words[p][l]);
+                out[s++][l] = d.value;
+                gl = d.g;
+                break;
             }
-            if (next == Count) break;  // gl is past the recorded positions (or at their end)
-            // the run of hits from position `next` up to the next miss or the last position
-            p = next;
-            const std::size_t stop = trailing_zeros(miss >> p) + p;
-            const std::size_t end = stop < Count ? stop : Count;
-            for (; p < end; ++p, ++s) out[s][l] = out[p][l];
-            if (p == Count) {
-                gl = after[Count - 1].get(l);
+            out[s][l] = value_at(p, l);  // kept if the wedge test accepts (else overwritten)
+            s += (accept & bit) != 0U ? 1U : 0U;
+            p += 2;  // the miss and its U (p + 2 <= P: not the last)
+            // the run of hits from word p up to the next miss, the last recorded word or draw Count
+            const std::uint64_t ahead = miss >> p;  // p <= P < 64
+            const std::size_t run = ahead != 0U ? trailing_zeros64(ahead) : P - p;
+            const std::size_t need = Count - s;
+            const std::size_t take = run < need ? run : need;
+            const std::size_t end = p + take;  // from out while p < Count, then from spare
+            const std::size_t mid = end < Count ? end : (p > Count ? p : Count);
+            for (; p < mid; ++p, ++s) out[s][l] = out[p][l];
+            for (; p < end; ++p, ++s) out[s][l] = spare[p - Count][l];
+            if (s == Count) {  // p >= Count words taken
+                gl = ends[p - Count].get(l);
+                break;
+            }
+            if (p == P) {  // the recorded words are used up: the scalar sampler from here
+                gl = ends[spare_words].get(l);
                 break;
             }
         }
         for (; s < Count; ++s) out[s][l] = ziggurat::standard_normal<F>(gl);  // words beyond the recorded ones
         g.set(l, gl);
-    }
+    } while (walk != 0U);
 }
 
-/// standard_normals for z[0 .. Count), in groups of at most 8 draws: a lane's slow path then
-/// moves at most 7 of its draws.
+/// standard_normals for z[0 .. Count), in groups of at most 56 draws.
 template <class F, std::size_t Lanes, std::size_t Count>
 void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, Count>& z) noexcept {
-    constexpr std::size_t group = 8;
+    constexpr std::size_t group = 56;
     if constexpr (Count >= group) {
         for (std::size_t first = 0; first + group <= Count; first += group) standard_normals<F, Lanes, group>(g, z, first);
     }
@@ -206,16 +278,23 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, Count>& z
 }
 
 /// exp_fast's table as two columns (its entries' bits, their tails), so that a vector gather
-/// reads each: the same values as math::detail::exp_limits<F>::table.
+/// reads each, and (float) as pairs of both, so that one 64-bit gather reads an entry: the same
+/// values as math::detail::exp_limits<F>::table.
 template <class F> struct ExpColumns {
     using table = typename math::detail::exp_limits<F>::table;
     using U = typename math::detail::bits_of<F>::uint;
+    struct Pair {
+        U bits;
+        F tail;
+    };
     U bits[table::size];
     F tail[table::size];
-    constexpr ExpColumns() noexcept : bits{}, tail{} {
+    Pair pair[table::size];
+    constexpr ExpColumns() noexcept : bits{}, tail{}, pair{} {
         for (int j = 0; j < table::size; ++j) {
             bits[j] = table::table[j].bits;
             tail[j] = table::table[j].tail;
+            pair[j] = {bits[j], tail[j]};
         }
     }
 };
@@ -227,7 +306,18 @@ template <class F> SRL_ALWAYS_INLINE F exp_fast(F x) noexcept {
     const math::detail::exp_reduction<F> red = math::detail::exp_reduce(x);
     const typename C::U kb = math::detail::exp_shifted_bits(red);
     const auto j = static_cast<std::int32_t>(kb & static_cast<typename C::U>(C::table::size - 1));  // a gather's index
-    return math::detail::exp_from_entry(red, kb, exp_columns<F>.bits[j], exp_columns<F>.tail[j]);
+    if constexpr (std::is_same_v<F, float>) {
+        static_assert(sizeof(typename C::Pair) == 8 && offsetof(typename C::Pair, tail) == 4, "a pair in 64 bits");
+        std::uint64_t entry = 0;
+        std::memcpy(&entry, &exp_columns<F>.pair[j], sizeof entry);
+        const auto bits = static_cast<std::uint32_t>(entry >> first_half_shift);
+        const auto tail_bits = static_cast<std::uint32_t>(entry >> (32U - first_half_shift));
+        F tail = 0;
+        std::memcpy(&tail, &tail_bits, sizeof tail);
+        return math::detail::exp_from_entry(red, kb, bits, tail);
+    } else {
+        return math::detail::exp_from_entry(red, kb, exp_columns<F>.bits[j], exp_columns<F>.tail[j]);
+    }
 }
 
 /// y[l] = scalar_traits<T>::logistic(z[l]) for every lane. float and double: e^-z by
