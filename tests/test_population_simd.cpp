@@ -53,6 +53,8 @@ TEST_CASE("SSRL 6x7x6 double and float on every instruction set: each lane is it
     const int trials = srl_test::sized(20000, 2000);
     on_every_isa<srl::SSRL<double, 6, 7, 6>, 8>(1, options(trials));
     on_every_isa<srl::SSRL<float, 6, 7, 6>, 16>(2, options(trials));
+    // double in 16 lanes: on AVX-512 the ziggurat's thresholds come from permutes, not a gather
+    on_every_isa<srl::SSRL<double, 6, 7, 6>, 16>(7, options(trials));
 }
 
 TEST_CASE("fixed point, odd lane counts and hybrids on every instruction set: each lane is its Agent", "[population][simd]") {

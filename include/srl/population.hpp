@@ -370,9 +370,12 @@ private:
         for (std::size_t row = 0; row < rows; ++row) {
             for (std::size_t col = 0; col < cols; ++col) {
                 const std::size_t s = row * cols + col;
+                // the gain by reference to its lane's element: a local copy bound to sigma_step's
+                // reference parameter would be a per-lane temporary in memory, which in some
+                // instantiations kept GCC from vectorising this loop
+                const Lane<T>& gains = gain_lanes(eta_delta_y[col], eta_delta);
                 SRL_LANE_LOOP for (std::size_t l = 0; l < Lanes; ++l) {
-                    const T gain = has(R, Rule::gain_y) ? eta_delta_y[col][l] : eta_delta[l];
-                    const T updated = A::sigma_step(sigma[s][l], eps_[s][l], gain, c_sigma, dither[l]);
+                    const T updated = A::sigma_step(sigma[s][l], eps_[s][l], gains[l], c_sigma, dither[l]);
                     sigma_next[s][l] = updated < zero() ? zero() : updated;  // sigma >= 0, no upper clamp
                     A::mark(marks[l], sigma_next[s][l]);
                 }
@@ -421,6 +424,17 @@ private:
             dither_[l] = learned[l] != 0U ? dither[l] : dither_[l];
             pending_[l] &= flip(m[l]);  // a lane of m that the range check refused no longer has its action either
             trials_[l] += learned[l];
+        }
+    }
+
+    /// Rule::gain_y: the gains eta_s delta y*; otherwise eta_s delta.
+    static const Lane<T>& gain_lanes(const Lane<T>& with_y, const Lane<T>& without) noexcept {
+        if constexpr (has(R, Rule::gain_y)) {
+            (void)without;
+            return with_y;
+        } else {
+            (void)with_y;
+            return without;
         }
     }
 

@@ -137,6 +137,93 @@ SRL_ALWAYS_INLINE void normal_fast(const Generators<Lanes>& before, Generators<L
     }
 }
 
+// The ziggurat's 256 thresholds by AVX-512 permutes instead of a gather (GCC on x86: its vector
+// extensions; the table in 16 registers, eight two-register permutes and a select by the index's
+// top three bits), where host code has said that it runs the lanes' kernels compiled for
+// AVX-512 (srl::host::simd::run sets wide_lookups there). A look-up is a look-up: the same
+// values as thresholds.k[i]. Elsewhere (other compilers and targets, the other instruction sets)
+// the threshold is read as before, by a gather or a load per lane.
+#if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__))
+#define SRL_LANES_WIDE_LOOKUPS 1
+/// True while host code runs the lanes' kernels compiled for AVX-512 on this thread.
+inline thread_local bool wide_lookups = false;
+
+/// k[l] = ziggurat::thresholds.k[words[l] & 0xFF] for l < N, 16 lanes at a time by permutes
+/// (the rest one by one). Inlined only into code compiled for AVX-512.
+template <std::size_t N>
+__attribute__((target("avx512f"))) inline void thresholds_by_permutes(const std::array<std::uint32_t, N>& words,
+                                                                      std::array<std::uint32_t, N>& k) noexcept {
+    typedef std::uint32_t V __attribute__((vector_size(64)));
+    typedef std::int32_t M __attribute__((vector_size(64)));
+    V t[16];
+    for (std::size_t q = 0; q < 16; ++q) std::memcpy(&t[q], ziggurat::thresholds.k + 16 * q, sizeof(V));
+    for (std::size_t c = 0; c < N / 16 * 16; c += 16) {
+        V w;
+        std::memcpy(&w, words.data() + c, sizeof w);
+        const V low = w & 31U;  // the entry within a pair of registers
+        V r[8];
+        for (std::size_t q = 0; q < 8; ++q) r[q] = __builtin_shuffle(t[2 * q], t[2 * q + 1], low);
+        const M b5 = reinterpret_cast<M>(w & 32U) != 0;
+        const M b6 = reinterpret_cast<M>(w & 64U) != 0;
+        const M b7 = reinterpret_cast<M>(w & 128U) != 0;
+        const V a0 = b5 ? r[1] : r[0];
+        const V a1 = b5 ? r[3] : r[2];
+        const V a2 = b5 ? r[5] : r[4];
+        const V a3 = b5 ? r[7] : r[6];
+        const V c0 = b6 ? a1 : a0;
+        const V c1 = b6 ? a3 : a2;
+        const V result = b7 ? c1 : c0;
+        std::memcpy(k.data() + c, &result, sizeof result);
+    }
+    if constexpr (N % 16 != 0) {
+        for (std::size_t c = N / 16 * 16; c < N; ++c) k[c] = ziggurat::thresholds.k[words[c] & 0xFFU];
+    }
+}
+#else
+#define SRL_LANES_WIDE_LOOKUPS 0
+#endif
+
+/// wide_lookups where there is such a flag, else false.
+SRL_ALWAYS_INLINE bool wide_lookup_now() noexcept {
+#if SRL_LANES_WIDE_LOOKUPS
+    return wide_lookups;
+#else
+    return false;
+#endif
+}
+
+/// normal_fast with the thresholds looked up by thresholds_by_permutes (double: its abscissa
+/// table is too large for registers and stays a gather).
+template <class F, std::size_t Lanes>
+SRL_ALWAYS_INLINE void normal_fast_wide(const Generators<Lanes>& before, Generators<Lanes>& g, std::size_t p,
+                                        Lane<std::uint32_t, Lanes>& word, Lane<F, Lanes>& value,
+                                        Lane<std::uint32_t, Lanes>& missed) noexcept {
+#if SRL_LANES_WIDE_LOOKUPS
+    SRL_LANE_LOOP for (std::size_t l = 0; l < Lanes; ++l) {
+        std::uint32_t s0 = before.s0[l];
+        std::uint32_t s1 = before.s1[l];
+        std::uint32_t s2 = before.s2[l];
+        std::uint32_t s3 = before.s3[l];
+        word[l] = Xoshiro128ss::next(s0, s1, s2, s3);
+        g.s0[l] = s0;
+        g.s1[l] = s1;
+        g.s2[l] = s2;
+        g.s3[l] = s3;
+    }
+    Lane<std::uint32_t, Lanes> k;
+    thresholds_by_permutes<Lanes>(word, k);
+    SRL_LANE_LOOP for (std::size_t l = 0; l < Lanes; ++l) {
+        const std::uint32_t u = word[l];
+        const std::uint32_t m = u >> 9;
+        const std::uint32_t miss = m < k[l] ? 0U : 1U;
+        value[l] = static_cast<F>(m) * ziggurat::float_tables<F>.ws[static_cast<std::int32_t>(u & 0x1FFU)];
+        missed[l] |= miss << p;
+    }
+#else
+    normal_fast<F, Lanes>(before, g, p, word, value, missed);
+#endif
+}
+
 /// The number of trailing zero bits of x != 0.
 SRL_ALWAYS_INLINE unsigned trailing_zeros64(std::uint64_t x) noexcept {
 #if defined(__GNUC__) || defined(__clang__)
@@ -186,14 +273,26 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
     low.fill(0U);
     high.fill(0U);
     Lane<F, Lanes>* const out = z.data() + first;
-    for (std::size_t p = 0; p < P; ++p) {
-        Lane<F, Lanes>& value = p < Count ? out[p] : spare[p - Count];
-        if (p < 32) {
-            normal_fast<F, Lanes>(g, g, p, words[p], value, low);
-        } else {
-            normal_fast<F, Lanes>(g, g, p - 32, words[p], value, high);
+    auto fast = [&](auto step) noexcept {
+        for (std::size_t p = 0; p < P; ++p) {
+            Lane<F, Lanes>& value = p < Count ? out[p] : spare[p - Count];
+            if (p < 32) {
+                step(p, words[p], value, low);
+            } else {
+                step(p - 32, words[p], value, high);
+            }
+            if (p + 1 >= Count) ends[p + 1 - Count] = g;
         }
-        if (p + 1 >= Count) ends[p + 1 - Count] = g;
+    };
+    constexpr bool wide = SRL_LANES_WIDE_LOOKUPS && std::is_same_v<F, double> && Lanes >= 16;
+    if (wide && wide_lookup_now()) {
+        fast([&](std::size_t bit, Lane<std::uint32_t, Lanes>& word, Lane<F, Lanes>& value, Lane<std::uint32_t, Lanes>& missed) {
+            normal_fast_wide<F, Lanes>(g, g, bit, word, value, missed);
+        });
+    } else {
+        fast([&](std::size_t bit, Lane<std::uint32_t, Lanes>& word, Lane<F, Lanes>& value, Lane<std::uint32_t, Lanes>& missed) {
+            normal_fast<F, Lanes>(g, g, bit, word, value, missed);
+        });
     }
     g = ends[0];
     constexpr std::uint64_t counted = Count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << Count) - 1U;

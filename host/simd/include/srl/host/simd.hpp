@@ -22,6 +22,8 @@
 #include <cstring>
 #include <initializer_list>
 
+#include <srl/detail/lanes.hpp>
+
 namespace srl::host::simd {
 
 enum class Isa { baseline, avx2, avx512 };
@@ -99,7 +101,17 @@ namespace detail {
 template <class F> __attribute__((flatten, noinline)) void run_baseline(F& f) { f(); }
 #if SRL_SIMD_X86
 template <class F> __attribute__((flatten, noinline, target(SRL_SIMD_AVX2_TARGET))) void run_avx2(F& f) { f(); }
-template <class F> __attribute__((flatten, noinline, target(SRL_SIMD_AVX512_TARGET))) void run_avx512(F& f) { f(); }
+template <class F> __attribute__((flatten, noinline, target(SRL_SIMD_AVX512_TARGET))) void run_avx512(F& f) {
+#if SRL_LANES_WIDE_LOOKUPS
+    // the lanes' kernels may use their AVX-512 table look-ups here (srl/detail/lanes.hpp)
+    struct Wide {
+        bool before = srl::detail::lanes::wide_lookups;
+        Wide() noexcept { srl::detail::lanes::wide_lookups = true; }
+        ~Wide() { srl::detail::lanes::wide_lookups = before; }
+    } wide;
+#endif
+    f();
+}
 #endif
 }  // namespace detail
 
