@@ -270,7 +270,7 @@ private:
                 const T dw = delta_y[k] * eps_[sigma_index_at<L>(j, k)];
                 back[k] += back_term(dw, w[s]);
                 w_next[s] = tr::mul_add(w[s], eta_w, dw, dither_);
-                mark(marks, w_next[s]);
+                if constexpr (!marks_pass) mark(marks, w_next[s]);
             }
         }
         // dv_ik = back_k y_k (1 - y_k) x_i (no lambda, no 1/H: as the authors' code);  v_ik += eta_v dv_ik
@@ -279,7 +279,7 @@ private:
         for (std::size_t k = 0; k < Hidden; ++k) {
             SRL_UNROLL for (std::size_t i = 0; i < fan_in; ++i) {
                 v_next[k * fan_in + i] = tr::mul_add(v[k * fan_in + i], eta_v, mul_unit(x[i], back[k]), dither_);
-                mark(marks, v_next[k * fan_in + i]);
+                if constexpr (!marks_pass) mark(marks, v_next[k * fan_in + i]);
             }
         }
         // sigma updates from this trial's eps and the sigma it was drawn from, only where
@@ -311,8 +311,13 @@ private:
                     updated = sigma_step(sigma_s, eps, eta_delta, c_sigma, dither_);
                 }
                 sigma_next[s] = updated < zero() ? zero() : updated;  // sigma >= 0, no upper clamp
-                mark(marks, sigma_next[s]);
+                if constexpr (!marks_pass) mark(marks, sigma_next[s]);
             }
+        }
+        if constexpr (marks_pass) {
+            for (std::size_t e = 0; e < Out * Hidden; ++e) mark(marks, w_next[e]);
+            for (std::size_t e = 0; e < Hidden * fan_in; ++e) mark(marks, v_next[e]);
+            for (std::size_t e = 0; e < sigma_count; ++e) mark(marks, sigma_next[e]);
         }
         if constexpr (guarded) {
             // outside the range: float and double saturate the new values (the slow path); a
@@ -581,6 +586,13 @@ private:
         template <class Exact> static bool within(marks m, Exact&&) noexcept { return FiniteMarks::finite(m); }
     };
     using Check = std::conditional_t<Range::bounded, detail::norm_marks<T, value_count>, FiniteOnly>;
+
+    /// The range check's marks in a pass of their own over the new values, after the update
+    /// loops, instead of value by value inside them: on the host (SRL_HOST_MARKS_PASS), where the
+    /// marks are an OR of one term per value (integral Marks: the same marks in any order; not the
+    /// FPU's running sum of squares). The pass vectorises and the update loops lose their chain of
+    /// integer operations; firmware keeps the fused form (its instruction counts).
+    static constexpr bool marks_pass = SRL_HOST_MARKS_PASS && guarded && std::is_integral_v<Marks>;
 
     static constexpr Marks start_marks() noexcept {
         if constexpr (guarded) {

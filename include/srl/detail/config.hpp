@@ -52,3 +52,15 @@
 #define SRL_NO_LONG_MULTIPLY 0
 #endif
 #endif
+
+// SRL_HOST_MARKS_PASS: Agent::learn forms its range check's marks in a pass over the new values
+// after the update loops (the same marks, an OR per value) instead of inside them: on the hosts
+// (x86, AArch64), where that pass vectorises; 0 elsewhere (firmware keeps the fused loops).
+// Define it to 0 or 1 to override.
+#ifndef SRL_HOST_MARKS_PASS
+#if defined(__x86_64__) || defined(__i386__) || defined(__aarch64__)
+#define SRL_HOST_MARKS_PASS 1
+#else
+#define SRL_HOST_MARKS_PASS 0
+#endif
+#endif
