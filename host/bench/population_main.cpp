@@ -26,6 +26,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <unistd.h>
 #include <vector>
 
@@ -180,9 +181,16 @@ template <class T, std::size_t Lanes> DrawTimes measure_draws(Isa isa, const Opt
                 std::array<G, 2> gen{g, g};
                 std::array<std::uint32_t, Lanes> word{};
                 std::array<std::uint32_t, Lanes> missed{};
+                // the step the Population takes: double in 16 lanes or more on AVX-512 looks its
+                // thresholds up by permutes (srl/detail/lanes.hpp)
+                const bool wide = std::is_same_v<T, double> && Lanes >= 16 && srl::detail::lanes::wide_lookup_now();
                 for (std::uint64_t n = 0; n < k; ++n) {
                     for (std::size_t s = 0; s < S; ++s) {
-                        srl::detail::lanes::normal_fast<T, Lanes>(gen[s % 2], gen[(s + 1) % 2], s % 32, word, z[s], missed);
+                        if (wide) {
+                            srl::detail::lanes::normal_fast_wide<T, Lanes>(gen[s % 2], gen[(s + 1) % 2], s % 32, word, z[s], missed);
+                        } else {
+                            srl::detail::lanes::normal_fast<T, Lanes>(gen[s % 2], gen[(s + 1) % 2], s % 32, word, z[s], missed);
+                        }
                     }
                     keep(z[0][0]);
                     keep(missed[0]);
