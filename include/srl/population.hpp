@@ -9,8 +9,8 @@
 // per-element functions (hidden_term, output_term, back_term, sigma_step, the scalar's mul_add,
 // dot, logistic), and a lane that must not change is kept by a select, not a branch. The rare
 // slow paths (the ziggurat's wedge and tail, e^x outside its fast range, the exact range check)
-// run for the lanes that need them, one by one, with the scalar functions themselves
-// (detail/lanes.hpp).
+// run for the lanes that need them, one by one, with the scalar functions themselves or (the
+// wedge test) their operations (detail/lanes.hpp).
 //
 // Per-lane refusals are the Agent's: a lane with a bad state, a bad reward or no pending action
 // changes nothing in that lane, reports it in status(lane), and the other lanes proceed; a lane

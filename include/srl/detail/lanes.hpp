@@ -3,8 +3,11 @@
 // array (one value of each lane side by side), written as loops over the lanes without control
 // flow so that a compiler can run them in vector registers. Each kernel gives, lane by lane, the
 // bits of the scalar function it stands for (named beside it); where that function has a rare
-// slow path, the kernel runs its fast path for every lane at once and then the slow path, the
-// very same function, for the lanes that need it, one by one.
+// slow path, the kernel runs its fast path for every lane at once and then the slow path for
+// the lanes that need it, one by one: the very same function, except the ziggurat's wedge test,
+// which standard_normals makes with the slow path's own operations (it must follow any change
+// of ziggurat::detail::standard_normal_slow; the Population's tests compare every lane with
+// its Agent).
 #pragma once
 
 #include <array>
