@@ -9,8 +9,8 @@
 // per-element functions (hidden_term, output_term, back_term, sigma_step, the scalar's mul_add,
 // dot, logistic), and a lane that must not change is kept by a select, not a branch. The rare
 // slow paths (the ziggurat's wedge and tail, e^x outside its fast range, the exact range check)
-// run for the lanes that need them, one by one, with the scalar functions themselves
-// (detail/lanes.hpp).
+// run for the lanes that need them, one by one, with the scalar functions themselves or (the
+// wedge test) their operations (detail/lanes.hpp).
 //
 // Per-lane refusals are the Agent's: a lane with a bad state, a bad reward or no pending action
 // changes nothing in that lane, reports it in status(lane), and the other lanes proceed; a lane
@@ -370,9 +370,12 @@ private:
         for (std::size_t row = 0; row < rows; ++row) {
             for (std::size_t col = 0; col < cols; ++col) {
                 const std::size_t s = row * cols + col;
+                // the gain by reference to its lane's element: a local copy bound to sigma_step's
+                // reference parameter would be a per-lane temporary in memory, which in some
+                // instantiations kept GCC from vectorising this loop
+                const Lane<T>& gains = gain_lanes(eta_delta_y[col], eta_delta);
                 SRL_LANE_LOOP for (std::size_t l = 0; l < Lanes; ++l) {
-                    const T gain = has(R, Rule::gain_y) ? eta_delta_y[col][l] : eta_delta[l];
-                    const T updated = A::sigma_step(sigma[s][l], eps_[s][l], gain, c_sigma, dither[l]);
+                    const T updated = A::sigma_step(sigma[s][l], eps_[s][l], gains[l], c_sigma, dither[l]);
                     sigma_next[s][l] = updated < zero() ? zero() : updated;  // sigma >= 0, no upper clamp
                     A::mark(marks[l], sigma_next[s][l]);
                 }
@@ -421,6 +424,17 @@ private:
             dither_[l] = learned[l] != 0U ? dither[l] : dither_[l];
             pending_[l] &= flip(m[l]);  // a lane of m that the range check refused no longer has its action either
             trials_[l] += learned[l];
+        }
+    }
+
+    /// Rule::gain_y: the gains eta_s delta y*; otherwise eta_s delta.
+    static const Lane<T>& gain_lanes(const Lane<T>& with_y, const Lane<T>& without) noexcept {
+        if constexpr (has(R, Rule::gain_y)) {
+            (void)without;
+            return with_y;
+        } else {
+            (void)with_y;
+            return without;
         }
     }
 

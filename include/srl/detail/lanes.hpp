@@ -3,13 +3,17 @@
 // array (one value of each lane side by side), written as loops over the lanes without control
 // flow so that a compiler can run them in vector registers. Each kernel gives, lane by lane, the
 // bits of the scalar function it stands for (named beside it); where that function has a rare
-// slow path, the kernel runs its fast path for every lane at once and then the slow path, the
-// very same function, for the lanes that need it, one by one.
+// slow path, the kernel runs its fast path for every lane at once and then the slow path for
+// the lanes that need it, one by one: the very same function, except the ziggurat's wedge test,
+// which standard_normals makes with the slow path's own operations (it must follow any change
+// of ziggurat::detail::standard_normal_slow; the Population's tests compare every lane with
+// its Agent).
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include "config.hpp"
@@ -86,10 +90,20 @@ template <class U> SRL_ALWAYS_INLINE int lowest_bit(U x) noexcept {
 /// srl::math::exp (float, double): the kernels below have a vector form for it.
 template <class T> inline constexpr bool vector_floating = std::is_same_v<T, float> || std::is_same_v<T, double>;
 
+static_assert(sizeof(ziggurat::FastEntry) == 8 && offsetof(ziggurat::FastEntry, ws) == 4,
+              "srl::detail::lanes: ziggurat::FastEntry read as one 64-bit word");
+/// Where the first 4 bytes of a 64-bit word read from memory lie in it (ziggurat::FastEntry's k,
+/// ExpColumns<float>::Pair's bits): its low half, or (big-endian) its high half.
+#if defined(__BYTE_ORDER__) && defined(__ORDER_BIG_ENDIAN__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+inline constexpr unsigned first_half_shift = 32;
+#else
+inline constexpr unsigned first_half_shift = 0;
+#endif
+
 /// One step of the ziggurat's fast path for every lane, at position p of the lanes' streams of
-/// words (p < 32): each generator steps once, from `before` into g; value[l] is the deviate when the word fell inside
-/// its layer's rectangle (ziggurat::standard_normal<F>'s test), and bit p of missed[l] is set
-/// when it did not.
+/// words (p < 32): each generator steps once, from `before` into g (which may be `before`
+/// itself); value[l] is the deviate when the word fell inside its layer's rectangle
+/// (ziggurat::standard_normal<F>'s test), and bit p of missed[l] is set when it did not.
 template <class F, std::size_t Lanes>
 SRL_ALWAYS_INLINE void normal_fast(const Generators<Lanes>& before, Generators<Lanes>& g, std::size_t p,
                                    Lane<std::uint32_t, Lanes>& word, Lane<F, Lanes>& value,
@@ -106,18 +120,117 @@ SRL_ALWAYS_INLINE void normal_fast(const Generators<Lanes>& before, Generators<L
         g.s3[l] = s3;
         const std::uint32_t m = u >> 9;
         // the table indices as signed 32-bit values: what a vector gather takes
-        const std::uint32_t miss = m < ziggurat::thresholds.k[static_cast<std::int32_t>(u & 0xFFU)] ? 0U : 1U;
-        value[l] = static_cast<F>(m) * ziggurat::float_tables<F>.ws[static_cast<std::int32_t>(u & 0x1FFU)];
+        std::uint32_t k = 0;
+        F ws = 0;
+        if constexpr (std::is_same_v<F, float>) {
+            // float: the threshold and the abscissa side by side (ziggurat::FastEntry), one 64-bit gather
+            std::uint64_t entry = 0;
+            std::memcpy(&entry, &ziggurat::fast_table_float.e[static_cast<std::int32_t>(u & 0x1FFU)], sizeof entry);
+            k = static_cast<std::uint32_t>(entry >> first_half_shift);
+            const auto ws_bits = static_cast<std::uint32_t>(entry >> (32U - first_half_shift));
+            std::memcpy(&ws, &ws_bits, sizeof ws);
+        } else {
+            k = ziggurat::thresholds.k[static_cast<std::int32_t>(u & 0xFFU)];
+            ws = ziggurat::float_tables<F>.ws[static_cast<std::int32_t>(u & 0x1FFU)];
+        }
+        const std::uint32_t miss = m < k ? 0U : 1U;
+        value[l] = static_cast<F>(m) * ws;
         word[l] = u;
         missed[l] |= miss << p;
     }
 }
 
-/// The number of trailing zero bits of x (32 for 0).
-SRL_ALWAYS_INLINE unsigned trailing_zeros(std::uint32_t x) noexcept {
-    if (x == 0U) return 32U;
+// The ziggurat's 256 thresholds by AVX-512 permutes instead of a gather (GCC on x86: its vector
+// extensions; the table in 16 registers, eight two-register permutes and a select by the index's
+// top three bits), where host code has said that it runs the lanes' kernels compiled for
+// AVX-512 (srl::host::simd::run sets wide_lookups there). A look-up is a look-up: the same
+// values as thresholds.k[i]. Elsewhere (other compilers and targets, the other instruction sets)
+// the threshold is read as before, by a gather or a load per lane.
+#if defined(__GNUC__) && !defined(__clang__) && (defined(__x86_64__) || defined(__i386__))
+#define SRL_LANES_WIDE_LOOKUPS 1
+/// True while host code runs the lanes' kernels compiled for AVX-512 on this thread.
+inline thread_local bool wide_lookups = false;
+
+/// k[l] = ziggurat::thresholds.k[words[l] & 0xFF] for l < N, 16 lanes at a time by permutes
+/// (the rest one by one). Inlined only into code compiled for AVX-512.
+template <std::size_t N>
+__attribute__((target("avx512f"))) inline void thresholds_by_permutes(const std::array<std::uint32_t, N>& words,
+                                                                      std::array<std::uint32_t, N>& k) noexcept {
+    typedef std::uint32_t V __attribute__((vector_size(64)));
+    typedef std::int32_t M __attribute__((vector_size(64)));
+    V t[16];
+    for (std::size_t q = 0; q < 16; ++q) std::memcpy(&t[q], ziggurat::thresholds.k + 16 * q, sizeof(V));
+    for (std::size_t c = 0; c < N / 16 * 16; c += 16) {
+        V w;
+        std::memcpy(&w, words.data() + c, sizeof w);
+        const V low = w & 31U;  // the entry within a pair of registers
+        V r[8];
+        for (std::size_t q = 0; q < 8; ++q) r[q] = __builtin_shuffle(t[2 * q], t[2 * q + 1], low);
+        const M b5 = reinterpret_cast<M>(w & 32U) != 0;
+        const M b6 = reinterpret_cast<M>(w & 64U) != 0;
+        const M b7 = reinterpret_cast<M>(w & 128U) != 0;
+        const V a0 = b5 ? r[1] : r[0];
+        const V a1 = b5 ? r[3] : r[2];
+        const V a2 = b5 ? r[5] : r[4];
+        const V a3 = b5 ? r[7] : r[6];
+        const V c0 = b6 ? a1 : a0;
+        const V c1 = b6 ? a3 : a2;
+        const V result = b7 ? c1 : c0;
+        std::memcpy(k.data() + c, &result, sizeof result);
+    }
+    if constexpr (N % 16 != 0) {
+        for (std::size_t c = N / 16 * 16; c < N; ++c) k[c] = ziggurat::thresholds.k[words[c] & 0xFFU];
+    }
+}
+#else
+#define SRL_LANES_WIDE_LOOKUPS 0
+#endif
+
+/// wide_lookups where there is such a flag, else false.
+SRL_ALWAYS_INLINE bool wide_lookup_now() noexcept {
+#if SRL_LANES_WIDE_LOOKUPS
+    return wide_lookups;
+#else
+    return false;
+#endif
+}
+
+/// normal_fast with the thresholds looked up by thresholds_by_permutes (double: its abscissa
+/// table is too large for registers and stays a gather).
+template <class F, std::size_t Lanes>
+SRL_ALWAYS_INLINE void normal_fast_wide(const Generators<Lanes>& before, Generators<Lanes>& g, std::size_t p,
+                                        Lane<std::uint32_t, Lanes>& word, Lane<F, Lanes>& value,
+                                        Lane<std::uint32_t, Lanes>& missed) noexcept {
+#if SRL_LANES_WIDE_LOOKUPS
+    SRL_LANE_LOOP for (std::size_t l = 0; l < Lanes; ++l) {
+        std::uint32_t s0 = before.s0[l];
+        std::uint32_t s1 = before.s1[l];
+        std::uint32_t s2 = before.s2[l];
+        std::uint32_t s3 = before.s3[l];
+        word[l] = Xoshiro128ss::next(s0, s1, s2, s3);
+        g.s0[l] = s0;
+        g.s1[l] = s1;
+        g.s2[l] = s2;
+        g.s3[l] = s3;
+    }
+    Lane<std::uint32_t, Lanes> k;
+    thresholds_by_permutes<Lanes>(word, k);
+    SRL_LANE_LOOP for (std::size_t l = 0; l < Lanes; ++l) {
+        const std::uint32_t u = word[l];
+        const std::uint32_t m = u >> 9;
+        const std::uint32_t miss = m < k[l] ? 0U : 1U;
+        value[l] = static_cast<F>(m) * ziggurat::float_tables<F>.ws[static_cast<std::int32_t>(u & 0x1FFU)];
+        missed[l] |= miss << p;
+    }
+#else
+    normal_fast<F, Lanes>(before, g, p, word, value, missed);
+#endif
+}
+
+/// The number of trailing zero bits of x != 0.
+SRL_ALWAYS_INLINE unsigned trailing_zeros64(std::uint64_t x) noexcept {
 #if defined(__GNUC__) || defined(__clang__)
-    return static_cast<unsigned>(__builtin_ctz(x));
+    return static_cast<unsigned>(__builtin_ctzll(x));
 #else
     unsigned i = 0;
     while (((x >> i) & 1U) == 0U) ++i;
@@ -125,67 +238,207 @@ SRL_ALWAYS_INLINE unsigned trailing_zeros(std::uint32_t x) noexcept {
 #endif
 }
 
-/// z[first + s][l], s < Count (at most 32): the next Count standard normals of lane l's
-/// generator, as Count calls of ziggurat::standard_normal<F> give them, for every lane; g ends
-/// where those calls leave each generator.
+/// The words standard_normals records beyond the Count that a lane whose words all hit takes:
+/// a lane that missed reads on into them before it needs the scalar sampler.
+inline constexpr std::size_t spare_words = 3;
+
+/// z[first + s][l], s < Count (Count + spare_words at most 64): the next Count standard normals
+/// of lane l's generator, as Count calls of ziggurat::standard_normal<F> give them, for every
+/// lane; g ends where those calls leave each generator.
 ///
 /// The fast path runs for all lanes at once, position by position along each lane's stream of
-/// words, recording each position's word, each generator after it and where words missed their
-/// rectangle. A lane whose Count words all hit (most lanes: about 1 word in 70 misses) has the
-/// fast path's values as its deviates. A lane that missed is then walked through by itself: at
-/// a miss it calls the slow path, ziggurat::detail::standard_normal_slow, with that word and the
-/// generator after it, which takes more words of the lane's stream; the draws that follow are
-/// the fast path's values from where the slow path left the stream (found by its generator
-/// among the recorded ones) up to the next miss, and the last draws, whose words lie beyond the
-/// recorded ones, ziggurat::standard_normal<F> itself. So no lane's slow path holds up the
-/// vector code of the other lanes.
+/// words (Count + spare_words of them), recording each position's word, its fast path value,
+/// where words missed their rectangle, and the generators after the last words. A lane whose
+/// first Count words all hit (most lanes: about 1 word in 70 misses) has the fast path's values
+/// as its deviates. A lane that missed is then read by itself as the slow path
+/// (ziggurat::detail::standard_normal_slow) reads its stream. Each of its missed words first
+/// gets the slow path's wedge test, y = f[i] + U (f[i+1] - f[i]) < e^(-x^2/2) with U from the
+/// next word, all of them without a branch between them; then, from the first miss: a hit is a
+/// draw (its fast path value), a miss whose wedge test accepts is a draw and takes the next word
+/// too, one that rejects takes two words and gives none (the slow path starts again with the
+/// word after). So draw s is the value of word s + shift(s); on AVX-512 (wide_lookups) the
+/// draws of all lanes are moved to their places by one vector pass of selects, elsewhere each
+/// such lane moves its own. A miss in the base strip (the tail) or at the last recorded word
+/// (its U not recorded) calls the slow path itself, with that word and the generator after it;
+/// the draws whose words lie beyond the recorded ones are ziggurat::standard_normal<F> itself.
+/// So no lane's slow path holds up the vector code of the other lanes.
 template <class F, std::size_t Lanes, std::size_t Count, std::size_t N>
 void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, std::size_t first) noexcept {
     static_assert(vector_floating<F>, "srl::detail::lanes::standard_normals: float or double");
     static_assert(Lanes <= 64, "srl::detail::lanes::standard_normals: at most 64 lanes (a bit each)");
-    static_assert(Count >= 1 && Count <= 32 && Count <= N, "srl::detail::lanes::standard_normals: 1 to 32 draws");
+    constexpr std::size_t P = Count + spare_words;  // the recorded words of each lane
+    static_assert(Count >= 1 && P <= 64 && Count <= N, "srl::detail::lanes::standard_normals: 1 to 60 draws");
     using Bits = std::conditional_t<(Lanes <= 32), std::uint32_t, std::uint64_t>;
-    std::array<Generators<Lanes>, Count> after;  // after[p]: each generator after position p's word
-    std::array<Lane<std::uint32_t, Lanes>, Count> words;
-    Lane<std::uint32_t, Lanes> missed;  // bit p of missed[l]: lane l's word p missed
-    missed.fill(0U);
+    using t = ziggurat::detail::LayerRead<F>;
+    const Generators<Lanes> start = g;
+    std::array<Generators<Lanes>, spare_words + 1> ends;  // ends[e]: each generator after Count + e words
+    std::array<Lane<std::uint32_t, Lanes>, P> words;
+    std::array<Lane<F, Lanes>, spare_words> spare;  // the values of the words beyond the first Count
+    Lane<std::uint32_t, Lanes> low, high;  // bit p of low[l], p - 32 of high[l]: lane l's word p missed
+    low.fill(0U);
+    high.fill(0U);
     Lane<F, Lanes>* const out = z.data() + first;
-    normal_fast<F, Lanes>(g, after[0], 0, words[0], out[0], missed);
-    for (std::size_t p = 1; p < Count; ++p) normal_fast<F, Lanes>(after[p - 1], after[p], p, words[p], out[p], missed);
-    g = after[Count - 1];
-    Bits walk = 0;  // the lanes with a miss
-    for (std::size_t l = 0; l < Lanes; ++l) walk |= static_cast<Bits>(static_cast<Bits>(missed[l] != 0U) << l);
-    while (SRL_UNLIKELY(walk != 0U)) {
-        const auto l = static_cast<std::size_t>(lowest_bit(walk));
-        walk &= static_cast<Bits>(walk - 1U);
-        const std::uint32_t miss = missed[l];
-        // draw s's word is at position p >= s, so out[s] is written only at or behind p; the
-        // draws before the first miss are right already
-        std::size_t p = trailing_zeros(miss);
-        std::size_t s = p;
-        Xoshiro128ss gl = after[p].get(l);
-        for (;;) {
-            // position p missed: the slow path from its word
-            const ziggurat::detail::NormalDraw<F> d = ziggurat::detail::standard_normal_slow<F>(after[p].get(l), words[p][l]);
-            out[s++][l] = d.value;
-            gl = d.g;
-            // the position after the one where the slow path left the stream (Count: not among
-            // the next 8 recorded ones)
-            std::size_t next = Count;
-            for (std::size_t q = p + 1; q < Count && q <= p + 8; ++q) {
-                const Generators<Lanes>& a = after[q];
-                const bool here = a.s0[l] == gl.state(0) && a.s1[l] == gl.state(1) && a.s2[l] == gl.state(2) &&
-                                  a.s3[l] == gl.state(3);
-                next = here ? q + 1 : next;
+    auto fast = [&](auto step) noexcept {
+        for (std::size_t p = 0; p < P; ++p) {
+            Lane<F, Lanes>& value = p < Count ? out[p] : spare[p - Count];
+            if (p < 32) {
+                step(p, words[p], value, low);
+            } else {
+                step(p - 32, words[p], value, high);
             }
-            if (next == Count) break;  // gl is past the recorded positions (or at their end)
-            // the run of hits from position `next` up to the next miss or the last position
-            p = next;
-            const std::size_t stop = trailing_zeros(miss >> p) + p;
-            const std::size_t end = stop < Count ? stop : Count;
-            for (; p < end; ++p, ++s) out[s][l] = out[p][l];
-            if (p == Count) {
-                gl = after[Count - 1].get(l);
+            if (p + 1 >= Count) ends[p + 1 - Count] = g;
+        }
+    };
+    constexpr bool wide = SRL_LANES_WIDE_LOOKUPS && std::is_same_v<F, double> && Lanes >= 16;
+    if (wide && wide_lookup_now()) {
+        fast([&](std::size_t bit, Lane<std::uint32_t, Lanes>& word, Lane<F, Lanes>& value, Lane<std::uint32_t, Lanes>& missed) {
+            normal_fast_wide<F, Lanes>(g, g, bit, word, value, missed);
+        });
+    } else {
+        fast([&](std::size_t bit, Lane<std::uint32_t, Lanes>& word, Lane<F, Lanes>& value, Lane<std::uint32_t, Lanes>& missed) {
+            normal_fast<F, Lanes>(g, g, bit, word, value, missed);
+        });
+    }
+    g = ends[0];
+    constexpr std::uint64_t counted = Count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << Count) - 1U;
+    Bits walk = 0;  // the lanes with a miss among their first Count words
+    for (std::size_t l = 0; l < Lanes; ++l) {
+        const std::uint64_t miss = low[l] | static_cast<std::uint64_t>(high[l]) << 32;
+        walk |= static_cast<Bits>(static_cast<Bits>((miss & counted) != 0U) << l);
+    }
+    if (SRL_LIKELY(walk == 0U)) return;
+    auto value_at = [&](std::size_t p, std::size_t l) noexcept { return p < Count ? out[p][l] : spare[p - Count][l]; };
+    constexpr std::uint64_t last = std::uint64_t{1} << (P - 1);
+    // Each lane that missed: the wedge test of every missed word but the last (which has no
+    // recorded U), then its stream read from its first miss. Draw s of a lane is the value of
+    // its word s + shift(s), shift(s) the words before it that gave no draw (a U, a rejected
+    // miss): shift(s) >= k from draw from[k - 1][l] on (Count: never). A lane whose shift would
+    // pass spare_words, or that reaches a miss of the base strip (the tail) or at the last
+    // recorded word, is finished by itself afterwards (`alone`).
+    using M = mask_for<F>;
+    std::array<Lane<M, Lanes>, spare_words> from;
+    for (auto& f : from) f.fill(static_cast<M>(Count));
+    std::array<std::uint64_t, Lanes> accepts, specials;
+    std::size_t first_shift = Count;  // the first draw of any lane with a shift
+    // the shifts as a vector pass on AVX-512 (its selects are cheap there; the other instruction
+    // sets, whose 64-bit compares and blends are dear or missing, move each lane's draws by itself)
+    const bool vector_shifts = wide_lookup_now();
+    Bits alone = vector_shifts ? Bits{0} : walk;
+    for (Bits w = walk; w != 0U; w &= static_cast<Bits>(w - 1U)) {
+        const auto l = static_cast<std::size_t>(lowest_bit(w));
+        const std::uint64_t miss = low[l] | static_cast<std::uint64_t>(high[l]) << 32;
+        std::uint64_t accept = 0U;
+        std::uint64_t special = last;  // where the slow path itself takes over (if the lane gets there)
+        for (std::uint64_t b = miss & ~last; b != 0U; b &= b - 1U) {
+            const unsigned p = trailing_zeros64(b);
+            const std::uint32_t i = words[p][l] & 0xFFU;
+            const F uniform = static_cast<F>((words[p + 1][l] >> 8) + 1U) * F(1.0 / 16777216.0);  // ziggurat::uniform_open01
+            const F x = value_at(p, l);  // the slow path's x: the fast path's value of this word
+            const F y = t::f(i) + uniform * (t::f(i + 1U) - t::f(i));
+            const std::uint64_t bit = std::uint64_t{1} << p;
+            accept |= y < math::exp(F(-0.5) * x * x) ? bit : 0U;
+            special |= i == 0U ? bit : 0U;
+        }
+        accepts[l] = accept;
+        specials[l] = special;
+        if (!vector_shifts) continue;
+        // the stream from the first miss: word p = s + shift is a miss that starts draw s < Count
+        std::size_t s = trailing_zeros64(miss);
+        std::size_t shift = 0;
+        std::array<std::size_t, spare_words + 2> at{};  // at[k]: the draw from which shift > k
+        bool by_itself = false;
+        for (;;) {
+            const std::size_t p = s + shift;
+            const std::uint64_t bit = std::uint64_t{1} << p;
+            if (SRL_UNLIKELY((special & bit) != 0U)) {
+                by_itself = true;
+                break;
+            }
+            if ((accept & bit) != 0U) {  // a draw; its U gives none
+                ++s;
+                at[shift] = s;
+                shift += 1;
+            } else {  // rejected: the miss and its U give none
+                at[shift] = s;
+                at[shift + 1] = s;
+                shift += 2;
+            }
+            if (SRL_UNLIKELY(shift > spare_words)) {  // more words than recorded
+                by_itself = true;
+                break;
+            }
+            if (s == Count) break;
+            // the run of hits from word s + shift up to the next miss
+            const std::uint64_t ahead = miss >> (s + shift);  // s + shift < P < 64
+            if (ahead == 0U) break;
+            const std::size_t run = trailing_zeros64(ahead);
+            if (run >= Count - s) break;
+            s += run;
+        }
+        if (SRL_UNLIKELY(by_itself)) {
+            alone |= static_cast<Bits>(Bits{1} << l);
+            continue;
+        }
+        for (std::size_t k = 0; k < shift; ++k) from[k][l] = static_cast<M>(at[k]);
+        first_shift = at[0] < first_shift ? at[0] : first_shift;
+        g.set(l, ends[shift].get(l));  // Count + shift words taken
+    }
+    // the shifts of every lane at once, draw by draw upwards (draw s reads words s to s + 3,
+    // which no earlier step has written)
+    for (std::size_t s = first_shift; s < Count; ++s) {
+        const Lane<F, Lanes>* row[spare_words + 1];
+        for (std::size_t k = 0; k <= spare_words; ++k) row[k] = s + k < Count ? &out[s + k] : &spare[s + k - Count];
+        static_assert(spare_words == 3, "the select below takes words s to s + 3");
+        const Lane<F, Lanes>& r1 = *row[1];
+        const Lane<F, Lanes>& r2 = *row[2];
+        const Lane<F, Lanes>& r3 = *row[3];
+        const auto at_s = static_cast<M>(s);
+        SRL_LANE_LOOP for (std::size_t l = 0; l < Lanes; ++l) {
+            const F v = at_s >= from[2][l] ? r3[l] : at_s >= from[1][l] ? r2[l] : at_s >= from[0][l] ? r1[l] : out[s][l];
+            out[s][l] = v;
+        }
+    }
+    // the lanes finished by themselves: their columns are as the fast path left them
+    while (SRL_UNLIKELY(alone != 0U)) {
+        const auto l = static_cast<std::size_t>(lowest_bit(alone));
+        alone &= static_cast<Bits>(alone - 1U);
+        const std::uint64_t miss = low[l] | static_cast<std::uint64_t>(high[l]) << 32;
+        const std::uint64_t accept = accepts[l];
+        const std::uint64_t special = specials[l];
+        // the lane's stream from its first miss: s the draw, p the word (s <= p); at the top of
+        // the loop, word p is a miss and s < Count
+        std::size_t p = trailing_zeros64(miss);
+        std::size_t s = p;
+        Xoshiro128ss gl = start.get(l);
+        for (;;) {
+            const std::uint64_t bit = std::uint64_t{1} << p;
+            if ((special & bit) != 0U) {
+                // the slow path from word p, with the generator after it
+                if (p + 1 >= Count) {
+                    gl = ends[p + 1 - Count].get(l);
+                } else {
+                    for (std::size_t q = 0; q <= p; ++q) gl.next();
+                }
+                const ziggurat::detail::NormalDraw<F> d = ziggurat::detail::standard_normal_slow<F>(gl, words[p][l]);
+                out[s++][l] = d.value;
+                gl = d.g;
+                break;
+            }
+            out[s][l] = value_at(p, l);  // kept if the wedge test accepts (else overwritten)
+            s += (accept & bit) != 0U ? 1U : 0U;
+            p += 2;  // the miss and its U (p + 2 <= P: not the last)
+            // the run of hits from word p up to the next miss, the last recorded word or draw Count
+            const std::uint64_t ahead = miss >> p;  // p <= P < 64
+            const std::size_t run = ahead != 0U ? trailing_zeros64(ahead) : P - p;
+            const std::size_t need = Count - s;
+            const std::size_t take = run < need ? run : need;
+            for (std::size_t k = 0; k < take; ++k, ++p, ++s) out[s][l] = value_at(p, l);
+            if (s == Count) {  // p >= Count words taken
+                gl = ends[p - Count].get(l);
+                break;
+            }
+            if (p == P) {  // the recorded words are used up: the scalar sampler from here
+                gl = ends[spare_words].get(l);
                 break;
             }
         }
@@ -194,11 +447,10 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
     }
 }
 
-/// standard_normals for z[0 .. Count), in groups of at most 8 draws: a lane's slow path then
-/// moves at most 7 of its draws.
+/// standard_normals for z[0 .. Count), in groups of at most 56 draws.
 template <class F, std::size_t Lanes, std::size_t Count>
 void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, Count>& z) noexcept {
-    constexpr std::size_t group = 8;
+    constexpr std::size_t group = 56;
     if constexpr (Count >= group) {
         for (std::size_t first = 0; first + group <= Count; first += group) standard_normals<F, Lanes, group>(g, z, first);
     }
@@ -206,16 +458,23 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, Count>& z
 }
 
 /// exp_fast's table as two columns (its entries' bits, their tails), so that a vector gather
-/// reads each: the same values as math::detail::exp_limits<F>::table.
+/// reads each, and (float) as pairs of both, so that one 64-bit gather reads an entry: the same
+/// values as math::detail::exp_limits<F>::table.
 template <class F> struct ExpColumns {
     using table = typename math::detail::exp_limits<F>::table;
     using U = typename math::detail::bits_of<F>::uint;
+    struct Pair {
+        U bits;
+        F tail;
+    };
     U bits[table::size];
     F tail[table::size];
-    constexpr ExpColumns() noexcept : bits{}, tail{} {
+    Pair pair[table::size];
+    constexpr ExpColumns() noexcept : bits{}, tail{}, pair{} {
         for (int j = 0; j < table::size; ++j) {
             bits[j] = table::table[j].bits;
             tail[j] = table::table[j].tail;
+            pair[j] = {bits[j], tail[j]};
         }
     }
 };
@@ -227,7 +486,18 @@ template <class F> SRL_ALWAYS_INLINE F exp_fast(F x) noexcept {
     const math::detail::exp_reduction<F> red = math::detail::exp_reduce(x);
     const typename C::U kb = math::detail::exp_shifted_bits(red);
     const auto j = static_cast<std::int32_t>(kb & static_cast<typename C::U>(C::table::size - 1));  // a gather's index
-    return math::detail::exp_from_entry(red, kb, exp_columns<F>.bits[j], exp_columns<F>.tail[j]);
+    if constexpr (std::is_same_v<F, float>) {
+        static_assert(sizeof(typename C::Pair) == 8 && offsetof(typename C::Pair, tail) == 4, "a pair in 64 bits");
+        std::uint64_t entry = 0;
+        std::memcpy(&entry, &exp_columns<F>.pair[j], sizeof entry);
+        const auto bits = static_cast<std::uint32_t>(entry >> first_half_shift);
+        const auto tail_bits = static_cast<std::uint32_t>(entry >> (32U - first_half_shift));
+        F tail = 0;
+        std::memcpy(&tail, &tail_bits, sizeof tail);
+        return math::detail::exp_from_entry(red, kb, bits, tail);
+    } else {
+        return math::detail::exp_from_entry(red, kb, exp_columns<F>.bits[j], exp_columns<F>.tail[j]);
+    }
 }
 
 /// y[l] = scalar_traits<T>::logistic(z[l]) for every lane. float and double: e^-z by
