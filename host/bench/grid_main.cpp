@@ -29,6 +29,9 @@
 #include <string>
 #include <thread>
 #include <vector>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #ifndef SRL_SOURCE_DIR
 #define SRL_SOURCE_DIR "."
@@ -189,6 +192,11 @@ int main(int argc, char** argv) {
     app.add_option("--trials", trials, "trials per run")->check(CLI::Range(std::size_t{2}, std::size_t{100000000}));
     app.add_option("--footprint", footprint, "docs/FOOTPRINT.md, for the firmware's counts");
     CLI11_PARSE(app, argc, argv);
+#if defined(__GLIBC__)
+    // the large buffers from the heap, as the srl tool takes them (host/cli/main.cpp)
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#endif
 
     const ExperimentConfig config{trials, 1, "double", paper_learners()};
     const std::vector<TaskId> tasks = grid(runs);
