@@ -32,13 +32,6 @@
 #include <unistd.h>
 #include <vector>
 
-#ifndef SRL_BENCH_FLAGS
-#define SRL_BENCH_FLAGS "?"
-#endif
-#ifndef SRL_BENCH_BUILD_TYPE
-#define SRL_BENCH_BUILD_TYPE "?"
-#endif
-
 #if defined(__GNUC__) && !defined(__clang__)
 // Scalar throughput: keep GCC from packing the independent chains into SIMD registers.
 #define SRL_BENCH_SCALAR __attribute__((noinline, optimize("no-tree-vectorize")))

@@ -14,6 +14,14 @@
 #include <unistd.h>
 #include <vector>
 
+// The build's flags and type, for the programs' headers (host/bench/CMakeLists.txt sets them).
+#ifndef SRL_BENCH_FLAGS
+#define SRL_BENCH_FLAGS "?"
+#endif
+#ifndef SRL_BENCH_BUILD_TYPE
+#define SRL_BENCH_BUILD_TYPE "?"
+#endif
+
 namespace srl::bench {
 
 // ------------------------------------------------------------------ timing

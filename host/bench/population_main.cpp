@@ -30,13 +30,6 @@
 #include <unistd.h>
 #include <vector>
 
-#ifndef SRL_BENCH_FLAGS
-#define SRL_BENCH_FLAGS "?"
-#endif
-#ifndef SRL_BENCH_BUILD_TYPE
-#define SRL_BENCH_BUILD_TYPE "?"
-#endif
-
 namespace {
 
 using namespace srl;
