@@ -517,9 +517,9 @@ def wait_for_parts(folder, n, proc, timeout=300):
 def group_interrupt():
     # srl replicate computes the runs of one network shape in batches of up to 16 (both arms):
     # 9 runs per data set make 18 per shape, two batches of 16 and 2, six in all. A batch of about
-    # 0.3 s in release builds (10 to 20 times slower under the sanitizers): the second Ctrl-C
+    # 0.3 s in release builds (a second under the sanitizers, with fewer trials): the second Ctrl-C
     # must come while one is still running
-    trials = 2000 if SANITIZED else 20000
+    trials = 600 if SANITIZED else 20000
     d = fresh("interrupt")
     cmd = [SRL, "replicate", "--runs", "9", "--trials", trials, "--threads", "1", "--no-report", "--out", d]
     ends = [16, 18, 34, 36, 52, 54]  # the part counts at the end of each batch

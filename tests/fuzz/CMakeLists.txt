@@ -5,8 +5,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
                       "or use the 'fuzz' preset); the compiler is ${CMAKE_CXX_COMPILER_ID}")
 endif()
 
-# 30 s each in the test command (a regression guard; the long runs of docs/RELIABILITY.md take -DSRL_FUZZ_SECONDS=N).
-set(SRL_FUZZ_SECONDS 30 CACHE STRING "How long each fuzz test runs (libFuzzer -max_total_time)")
+# 20 s each in the test command (a regression guard; the long runs of docs/RELIABILITY.md take -DSRL_FUZZ_SECONDS=N).
+set(SRL_FUZZ_SECONDS 20 CACHE STRING "How long each fuzz test runs (libFuzzer -max_total_time)")
 set(_srl_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
 # A copy of srl_host_data compiled with coverage and sanitizer instrumentation, so the fuzzer

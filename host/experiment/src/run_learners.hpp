@@ -29,9 +29,11 @@
 
 namespace srl::host::detail {
 
-/// The scalars whose Population runs in vector registers (float, double): their trial loops are
-/// compiled for SSE2, AVX2 and AVX-512 and dispatched at run time (host/simd). Fixed point draws
-/// its noise lane by lane and runs the baseline code only.
+/// The scalar whose Population the grid runs on the CPU's widest vector set: double, the default
+/// grid's, its trial loops compiled for SSE2, AVX2 and AVX-512 and dispatched at run time
+/// (host/simd). Float runs the baseline (SSE2) code: three instruction sets for it too would add
+/// about 50 s of compile time to every build, for a scalar the default grid does not use. Fixed
+/// point draws its noise lane by lane and runs the baseline code only.
 /// SRL_EXPERIMENT_DISPATCH=0 (host/experiment/CMakeLists.txt: the extra learners' translation
 /// units, sanitizer builds) compiles the baseline only: the same results, a third of the
 /// compile time.
@@ -39,7 +41,7 @@ namespace srl::host::detail {
 #define SRL_EXPERIMENT_DISPATCH 1
 #endif
 template <class T>
-inline constexpr bool vector_dispatch = SRL_EXPERIMENT_DISPATCH != 0 && srl::detail::lanes::vector_floating<T>;
+inline constexpr bool vector_dispatch = SRL_EXPERIMENT_DISPATCH != 0 && std::is_same_v<T, double>;
 
 template <class T> T to_scalar(double x) noexcept {
     if constexpr (std::is_floating_point_v<T>) {
