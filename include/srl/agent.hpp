@@ -653,19 +653,24 @@ private:
     /// A NaN w or v cannot arise, but would be refused (false), so the state never holds one.
     /// A scalar type of one's own with inf and NaN has no documented range: it refuses.
     SRL_NOINLINE bool saturate(unsigned next) noexcept {
+        return saturate_values_of(w_[next].data(), v_[next].data(), sigma_[next].data(), sigma_[bank_].data());
+    }
+    /// saturate() on the new values w, v, sigma (the Agent's layout) with the old sigmas
+    /// old_sigma; srl::Population calls it on a lane's values.
+    SRL_ALWAYS_INLINE static bool saturate_values_of(W* w, T* v, T* sigma, const T* old_sigma) noexcept {
         if constexpr (Range::bounded) {
             constexpr T bound = Check::saturation;
-            const T* const old_sigma = sigma_[bank_].data();
-            T* const sigma = sigma_[next].data();
             for (std::size_t s = 0; s < sigma_count; ++s) {
                 if (!(sigma[s] == sigma[s])) sigma[s] = old_sigma[s];  // eq. 5's 0 x inf: the step is 0
             }
             // sigma >= 0 already (the update clamps it at 0): bounded as the weights
-            return detail::saturate_values(w_[next].data(), Out * Hidden, bound) &&
-                   detail::saturate_values(v_[next].data(), Hidden * (In + 1), bound) &&
+            return detail::saturate_values(w, Out * Hidden, bound) && detail::saturate_values(v, Hidden * (In + 1), bound) &&
                    detail::saturate_values(sigma, sigma_count, bound);
         } else {
-            (void)next;
+            (void)w;
+            (void)v;
+            (void)sigma;
+            (void)old_sigma;
             return false;
         }
     }

@@ -183,12 +183,8 @@ public:
     Snapshot lane_snapshot(std::size_t lane) const noexcept {
         Snapshot st{};
         if (lane >= Lanes) return st;
-        for (std::size_t e = 0; e < st.v.size(); ++e) st.v[e] = v_[bank_][e][lane];
-        for (std::size_t e = 0; e < st.w.size(); ++e) st.w[e] = w_[bank_][e][lane];
-        for (std::size_t s = 0; s < S; ++s) {
-            st.sigma[s] = sigma_[bank_][s][lane];
-            st.eps[s] = eps_[s][lane];
-        }
+        gather(bank_, lane, st.w, st.v, st.sigma);
+        for (std::size_t s = 0; s < S; ++s) st.eps[s] = eps_[s][lane];
         st.r_hat = r_hat_[lane];
         const Xoshiro128ss g = rng_.get(lane);
         for (unsigned i = 0; i < 4; ++i) st.rng[i] = g.state(i);
@@ -231,12 +227,8 @@ private:
     }
 
     void load(std::size_t l, const Snapshot& st) noexcept {
-        for (std::size_t e = 0; e < st.v.size(); ++e) v_[bank_][e][l] = st.v[e];
-        for (std::size_t e = 0; e < st.w.size(); ++e) w_[bank_][e][l] = st.w[e];
-        for (std::size_t s = 0; s < S; ++s) {
-            sigma_[bank_][s][l] = st.sigma[s];
-            eps_[s][l] = st.eps[s];
-        }
+        scatter(bank_, l, st.w, st.v, st.sigma);
+        for (std::size_t s = 0; s < S; ++s) eps_[s][l] = st.eps[s];
         r_hat_[l] = st.r_hat;
         rng_.set(l, Xoshiro128ss::from_state(st.rng[0], st.rng[1], st.rng[2], st.rng[3]));
         dither_[l] = Dither::from_state(st.dither);
@@ -467,46 +459,42 @@ private:
         }
     }
 
+    /// Lane l's w, v and sigma in bank b, into arrays of the Agent's layout (a Snapshot's).
+    void gather(unsigned b, std::size_t l, std::array<W, J * H>& w, std::array<T, H * I>& v,
+                std::array<T, S>& sigma) const noexcept {
+        for (std::size_t e = 0; e < w.size(); ++e) w[e] = w_[b][e][l];
+        for (std::size_t e = 0; e < v.size(); ++e) v[e] = v_[b][e][l];
+        for (std::size_t s = 0; s < S; ++s) sigma[s] = sigma_[b][s][l];
+    }
+    /// gather's inverse: the arrays into lane l of bank b.
+    void scatter(unsigned b, std::size_t l, const std::array<W, J * H>& w, const std::array<T, H * I>& v,
+                 const std::array<T, S>& sigma) noexcept {
+        for (std::size_t e = 0; e < w.size(); ++e) w_[b][e][l] = w[e];
+        for (std::size_t e = 0; e < v.size(); ++e) v_[b][e][l] = v[e];
+        for (std::size_t s = 0; s < S; ++s) sigma_[b][s][l] = sigma[s];
+    }
+
     /// The range check's exact accumulator of lane l in bank b (Agent::sum_of_squares on the
     /// lane's values, gathered).
     T exact_sum_of_squares(unsigned b, std::size_t l) const noexcept {
         std::array<W, J * H> w;
         std::array<T, H * I> v;
         std::array<T, S> sigma;
-        for (std::size_t e = 0; e < w.size(); ++e) w[e] = w_[b][e][l];
-        for (std::size_t e = 0; e < v.size(); ++e) v[e] = v_[b][e][l];
-        for (std::size_t s = 0; s < S; ++s) sigma[s] = sigma_[b][s][l];
+        gather(b, l, w, v, sigma);
         return A::sum_of_squares(w.data(), v.data(), sigma.data());
     }
 
     /// Agent::saturate for lane l, whose new values are in bank `to` and old ones in bank
     /// `from`: the lane's values gathered, saturated by the Agent's own function, put back.
     SRL_NOINLINE bool saturate(std::size_t l, unsigned to, unsigned from) noexcept {
-        if constexpr (A::Range::bounded) {
-            constexpr T bound = A::Check::saturation;
-            std::array<W, J * H> w;
-            std::array<T, H * I> v;
-            std::array<T, S> sigma;
-            for (std::size_t e = 0; e < w.size(); ++e) w[e] = w_[to][e][l];
-            for (std::size_t e = 0; e < v.size(); ++e) v[e] = v_[to][e][l];
-            for (std::size_t s = 0; s < S; ++s) {
-                sigma[s] = sigma_[to][s][l];
-                if (!(sigma[s] == sigma[s])) sigma[s] = sigma_[from][s][l];  // eq. 5's 0 x inf: the step is 0
-            }
-            const bool ok = detail::saturate_values(w.data(), w.size(), bound) &&
-                            detail::saturate_values(v.data(), v.size(), bound) &&
-                            detail::saturate_values(sigma.data(), S, bound);
-            if (!ok) return false;
-            for (std::size_t e = 0; e < w.size(); ++e) w_[to][e][l] = w[e];
-            for (std::size_t e = 0; e < v.size(); ++e) v_[to][e][l] = v[e];
-            for (std::size_t s = 0; s < S; ++s) sigma_[to][s][l] = sigma[s];
-            return true;
-        } else {
-            (void)l;
-            (void)to;
-            (void)from;
-            return false;
-        }
+        std::array<W, J * H> w;
+        std::array<T, H * I> v;
+        std::array<T, S> sigma, old_sigma;
+        gather(to, l, w, v, sigma);
+        for (std::size_t s = 0; s < S; ++s) old_sigma[s] = sigma_[from][s][l];
+        if (!A::saturate_values_of(w.data(), v.data(), sigma.data(), old_sigma.data())) return false;
+        scatter(to, l, w, v, sigma);
+        return true;
     }
 
     /// Agent::spread_sigma in the lanes of m: every synapse kj inherits sigma_j (unit) or sigma

@@ -7,7 +7,8 @@
 // the lanes that need it, one by one: the very same function, except the ziggurat's wedge test,
 // which standard_normals makes with the slow path's own operations (it must follow any change
 // of ziggurat::detail::standard_normal_slow; the Population's tests compare every lane with
-// its Agent).
+// its Agent). One function for both cost the firmware's slow path 40 bytes of stack and 80 of
+// flash on the Cortex-M4F, and 8 instructions per trial on the RV32IMAFC.
 #pragma once
 
 #include <array>
@@ -227,17 +228,6 @@ SRL_ALWAYS_INLINE void normal_fast_wide(const Generators<Lanes>& before, Generat
 #endif
 }
 
-/// The number of trailing zero bits of x != 0.
-SRL_ALWAYS_INLINE unsigned trailing_zeros64(std::uint64_t x) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-    return static_cast<unsigned>(__builtin_ctzll(x));
-#else
-    unsigned i = 0;
-    while (((x >> i) & 1U) == 0U) ++i;
-    return i;
-#endif
-}
-
 /// The words standard_normals records beyond the Count that a lane whose words all hit takes:
 /// a lane that missed reads on into them before it needs the scalar sampler.
 inline constexpr std::size_t spare_words = 3;
@@ -277,6 +267,7 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
     Lane<std::uint32_t, Lanes> low, high;  // bit p of low[l], p - 32 of high[l]: lane l's word p missed
     low.fill(0U);
     high.fill(0U);
+    auto misses_of = [&](std::size_t l) noexcept { return low[l] | static_cast<std::uint64_t>(high[l]) << 32; };
     Lane<F, Lanes>* const out = z.data() + first;
     auto fast = [&](auto step) noexcept {
         for (std::size_t p = 0; p < P; ++p) {
@@ -303,7 +294,7 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
     constexpr std::uint64_t counted = Count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << Count) - 1U;
     Bits walk = 0;  // the lanes with a miss among their first Count words
     for (std::size_t l = 0; l < Lanes; ++l) {
-        const std::uint64_t miss = low[l] | static_cast<std::uint64_t>(high[l]) << 32;
+        const std::uint64_t miss = misses_of(l);
         walk |= static_cast<Bits>(static_cast<Bits>((miss & counted) != 0U) << l);
     }
     if (SRL_LIKELY(walk == 0U)) return;
@@ -326,11 +317,11 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
     Bits alone = vector_shifts ? Bits{0} : walk;
     for (Bits w = walk; w != 0U; w &= static_cast<Bits>(w - 1U)) {
         const auto l = static_cast<std::size_t>(lowest_bit(w));
-        const std::uint64_t miss = low[l] | static_cast<std::uint64_t>(high[l]) << 32;
+        const std::uint64_t miss = misses_of(l);
         std::uint64_t accept = 0U;
         std::uint64_t special = last;  // where the slow path itself takes over (if the lane gets there)
         for (std::uint64_t b = miss & ~last; b != 0U; b &= b - 1U) {
-            const unsigned p = trailing_zeros64(b);
+            const auto p = static_cast<unsigned>(lowest_bit(b));
             const std::uint32_t i = words[p][l] & 0xFFU;
             const F uniform = static_cast<F>((words[p + 1][l] >> 8) + 1U) * F(1.0 / 16777216.0);  // ziggurat::uniform_open01
             const F x = value_at(p, l);  // the slow path's x: the fast path's value of this word
@@ -343,7 +334,7 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
         specials[l] = special;
         if (!vector_shifts) continue;
         // the stream from the first miss: word p = s + shift is a miss that starts draw s < Count
-        std::size_t s = trailing_zeros64(miss);
+        std::size_t s = static_cast<std::size_t>(lowest_bit(miss));
         std::size_t shift = 0;
         std::array<std::size_t, spare_words + 2> at{};  // at[k]: the draw from which shift > k
         bool by_itself = false;
@@ -371,7 +362,7 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
             // the run of hits from word s + shift up to the next miss
             const std::uint64_t ahead = miss >> (s + shift);  // s + shift < P < 64
             if (ahead == 0U) break;
-            const std::size_t run = trailing_zeros64(ahead);
+            const std::size_t run = static_cast<std::size_t>(lowest_bit(ahead));
             if (run >= Count - s) break;
             s += run;
         }
@@ -402,12 +393,12 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
     while (SRL_UNLIKELY(alone != 0U)) {
         const auto l = static_cast<std::size_t>(lowest_bit(alone));
         alone &= static_cast<Bits>(alone - 1U);
-        const std::uint64_t miss = low[l] | static_cast<std::uint64_t>(high[l]) << 32;
+        const std::uint64_t miss = misses_of(l);
         const std::uint64_t accept = accepts[l];
         const std::uint64_t special = specials[l];
         // the lane's stream from its first miss: s the draw, p the word (s <= p); at the top of
         // the loop, word p is a miss and s < Count
-        std::size_t p = trailing_zeros64(miss);
+        std::size_t p = static_cast<std::size_t>(lowest_bit(miss));
         std::size_t s = p;
         Xoshiro128ss gl = start.get(l);
         for (;;) {
@@ -429,7 +420,7 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
             p += 2;  // the miss and its U (p + 2 <= P: not the last)
             // the run of hits from word p up to the next miss, the last recorded word or draw Count
             const std::uint64_t ahead = miss >> p;  // p <= P < 64
-            const std::size_t run = ahead != 0U ? trailing_zeros64(ahead) : P - p;
+            const std::size_t run = ahead != 0U ? static_cast<std::size_t>(lowest_bit(ahead)) : P - p;
             const std::size_t need = Count - s;
             const std::size_t take = run < need ? run : need;
             for (std::size_t k = 0; k < take; ++k, ++p, ++s) out[s][l] = value_at(p, l);
