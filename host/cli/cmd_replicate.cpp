@@ -59,11 +59,6 @@ struct ReplicateOptions : GridOptions {
     std::uint64_t switch_at = srl::default_switch_at;
 };
 
-std::string task_label(const TaskId& t) {
-    return std::string(host::to_string(t.dataset.arm)) + " " + std::string(host::to_string(t.dataset.shape)) +
-           " run " + std::to_string(t.run);
-}
-
 // The configuration; "learners" only when it is not the paper's six (the default), "switch_at"
 // only when a hybrid schedule is among them (a hybrid named slug@N keeps its own N).
 json config_json(const ExperimentConfig& c, std::size_t runs) {
@@ -159,7 +154,7 @@ PartsFound load_parts(const std::vector<fs::path>& dirs, const std::vector<TaskI
                 break;
             }
             (r.state == host::PartState::blocked ? found.blocked : found.invalid)
-                .push_back(task_label(tasks[i]) + ": " + r.error);
+                .push_back(host::task_name(tasks[i]) + ": " + r.error);
         }
         if (!results[i]) found.missing.push_back(i);
     }
@@ -231,7 +226,7 @@ int run_grid(const char* tool, const GridOptions& o, const GridJob& job) {
     std::atomic<std::size_t> runs_done{0};
     const auto batch_label = [&](std::size_t n) {
         const std::vector<std::size_t>& b = batches[n];
-        std::string label = task_label(mine[b.front()]);
+        std::string label = host::task_name(mine[b.front()]);
         if (b.size() > 1) label += " and " + std::to_string(b.size() - 1) + " more runs";
         return label;
     };
@@ -481,7 +476,7 @@ int run_merge(const MergeOptions& o) {
     }
     if (!found.missing.empty()) {
         std::cerr << tool << ": error: " << found.missing.size() << " of " << all.size() << " runs are missing, e.g. "
-                  << task_label(all[found.missing.front()]) << " (no part file in any folder); finish every shard first\n";
+                  << host::task_name(all[found.missing.front()]) << " (no part file in any folder); finish every shard first\n";
         return exit_failure;
     }
     const fs::path out(o.out);

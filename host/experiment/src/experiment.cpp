@@ -65,6 +65,11 @@ std::vector<TaskId> grid(std::size_t runs) {
     return tasks;
 }
 
+std::string task_name(const TaskId& task) {
+    return std::string(to_string(task.dataset.arm)) + " " + std::string(to_string(task.dataset.shape)) + " run " +
+           std::to_string(task.run);
+}
+
 std::vector<std::vector<std::size_t>> batches(const std::vector<TaskId>& tasks, const std::vector<std::size_t>& todo) {
     std::vector<std::vector<std::size_t>> out;
     for (const Shape shape : all_shapes) {
@@ -302,10 +307,6 @@ std::uint64_t agent_seed(std::uint64_t seed, DataSetId dataset, std::size_t run)
 
 std::optional<std::vector<TaskResult>> run_tasks(const ExperimentConfig& config, const std::vector<TaskId>& tasks,
                                                  std::string* error) {
-    const auto where = [&](const TaskId& task) {
-        return std::string(to_string(task.dataset.arm)) + " " + std::string(to_string(task.dataset.shape)) + " run " +
-               std::to_string(task.run);
-    };
     const ScalarEntry* scalar = find_scalar(config.scalar);
     if (scalar == nullptr) {
         if (error) *error = "unknown scalar type '" + config.scalar + "'";
@@ -340,13 +341,13 @@ std::optional<std::vector<TaskResult>> run_tasks(const ExperimentConfig& config,
         const LearnerChoice& choice = config.learners[c];
         const LearnerRun run_learner = choice.id < host_learner_count ? runner(*scalar, choice.id) : nullptr;
         if (run_learner == nullptr) {
-            if (error) *error = where(tasks[0]) + ": learner " + choice.label + " is not built for scalar " + config.scalar;
+            if (error) *error = task_name(tasks[0]) + ": learner " + choice.label + " is not built for scalar " + config.scalar;
             return std::nullopt;
         }
         LaneError failed;
         if (!run_learner(lanes.data(), seeds.data(), n, choice.switch_at, rewards.data(), &failed)) {
             if (error)
-                *error = where(tasks[failed.lane]) + ": " + choice.label + ", trial " + std::to_string(failed.trial) +
+                *error = task_name(tasks[failed.lane]) + ": " + choice.label + ", trial " + std::to_string(failed.trial) +
                          ": " + to_string(failed.status);
             return std::nullopt;
         }

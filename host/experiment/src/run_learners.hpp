@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Internal: one learner's trial loop over several runs' data sets in lockstep (srl::Population), templated on the scalar type, the rule
-// and the noise level, and the tables of those loops that the experiment runs (experiment.cpp).
+// Internal: one learner's trial loop over several runs' data sets in lockstep (srl::Population),
+// templated on the scalar type, the rule and the noise level, and the tables of those loops that
+// the experiment runs (experiment.cpp).
 // The paper's learners (learners.def) are instantiated for each scalar of scalars.def in a
 // translation unit of its own, run_<scalar>.cpp; the extra learners (extra_learners.def: the
 // rule variants that are not corners, the hybrid schedules) for each scalar of
@@ -128,20 +129,14 @@ bool run_population(const Dataset* const* data, const std::uint64_t* seeds, std:
     return false;
 }
 
-/// The runner of Agent type A: a Population of population_lanes lanes.
-template <class A>
-bool run_learner(const Dataset* const* data, const std::uint64_t* seeds, std::size_t n, std::uint64_t switch_at,
-                 std::vector<double>* rewards, LaneError* failed) {
-    return run_population<A, population_lanes>(data, seeds, n, switch_at, rewards, failed);
-}
-
 template <class T, Rule R, Noise N>
 bool run_rule(const Dataset* const* data, const std::uint64_t* seeds, std::size_t n, std::uint64_t switch_at,
               std::vector<double>* rewards, LaneError* failed) {
     switch (data[0]->shape()) {
 #define SRL_SHAPE(in, hidden, outputs)                                                                       \
     case Shape::s##in##x##outputs:                                                                           \
-        return run_learner<Agent<T, in, hidden, outputs, R, N>>(data, seeds, n, switch_at, rewards, failed);
+        return run_population<Agent<T, in, hidden, outputs, R, N>, population_lanes>(data, seeds, n, switch_at, rewards, \
+                                                                                   failed);
 #include <srl/host/datasets.def>
     }
     return false;

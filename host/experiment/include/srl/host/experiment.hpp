@@ -168,7 +168,7 @@ struct TaskResult {
 
 class Dataset;
 /// The runs of one learner computed together, in the lanes of one srl::Population (each lane bit
-/// for bit the single Agent of its run): at most this many runs of a data set per batch.
+/// for bit the single Agent of its run): at most this many runs of one network shape per batch.
 inline constexpr std::size_t population_lanes = 16;
 /// Where a batch's lane was refused: its lane, trial and status.
 struct LaneError {
@@ -186,6 +186,8 @@ struct TaskId {
     DataSetId dataset;
     std::size_t run;
 };
+/// The task's name in messages: "puma 3x3 run 4".
+std::string task_name(const TaskId& task);
 
 /// The agents' seed of run `run` of a data set: derived from the data stream of this (data set,
 /// run), the same for every learner (and every study of the same seed).
