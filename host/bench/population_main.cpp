@@ -108,7 +108,16 @@ struct Row {
     double agent_ns;
 };
 
-template <class T> void measure_scalar(const host::Dataset& data, const Options& opt, std::vector<Row>& rows, double& agent_ns) {
+/// The single Agent run by simd::run on one instruction set.
+struct AgentRow {
+    std::string scalar;
+    Isa isa;
+    double ns;
+};
+
+template <class T>
+void measure_scalar(const host::Dataset& data, const Options& opt, std::vector<Row>& rows, double& agent_ns,
+                    std::vector<AgentRow>& agents) {
     const CoreData<T, In, J> core(data);
     CoreRunner<Learner<T>> agent(core);
     const Timing a = measure([&](std::uint64_t k) { agent.run(k); }, 1.0, opt);
@@ -117,6 +126,17 @@ template <class T> void measure_scalar(const host::Dataset& data, const Options&
         std::exit(1);
     }
     agent_ns = a.median;
+    // the same Agent compiled for each instruction set by the dispatcher (the same bits: no FMA)
+    for (Isa isa : {Isa::baseline, Isa::avx2, Isa::avx512}) {
+        if (!simd::supported(isa)) continue;
+        CoreRunner<Learner<T>> one(core);
+        const Timing t = measure([&](std::uint64_t k) { simd::run(isa, [&] { one.run(k); }); }, 1.0, opt);
+        if (!one.ok()) {
+            std::fprintf(stderr, "srl_bench_population: an Agent trial failed\n");
+            std::exit(1);
+        }
+        agents.push_back({scalar_traits<T>::name, isa, t.median});
+    }
     for_each_lane_count([&](auto lanes) {
         constexpr std::size_t L = decltype(lanes)::value;
         for (Isa isa : {Isa::baseline, Isa::avx2, Isa::avx512}) {
@@ -300,8 +320,9 @@ int main(int argc, char** argv) {
 
     std::vector<Row> rows;
     double agent_double = 0, agent_float = 0;
-    measure_scalar<double>(data, opt, rows, agent_double);
-    measure_scalar<float>(data, opt, rows, agent_float);
+    std::vector<AgentRow> agents;
+    measure_scalar<double>(data, opt, rows, agent_double, agents);
+    measure_scalar<float>(data, opt, rows, agent_float, agents);
     std::fprintf(stderr, "\n");
 
     std::printf("| scalar | lanes | instruction set | Population, ns per agent-trial | spread | single Agent, ns per "
@@ -321,6 +342,13 @@ int main(int argc, char** argv) {
                 "target <= %.0f ns: double %s, float %s.\n\n",
                 agent_double, agent_float, agent_target_ns, mark(agent_double <= agent_target_ns),
                 mark(agent_float <= agent_target_ns));
+    std::printf("The single Agent compiled for each instruction set by srl::host::simd::run (the same code and bits: "
+                "no FMA), ns per trial:\n\n| scalar | instruction set | ns per trial | target |\n|---|---|---:|---|\n");
+    for (const AgentRow& a : agents) {
+        std::printf("| %s | %s%s | %.1f | <= %.0f ns: %s |\n", a.scalar.c_str(), simd::name(a.isa),
+                    a.isa == simd::selected() ? " (dispatched)" : "", a.ns, agent_target_ns, mark(a.ns <= agent_target_ns));
+    }
+    std::printf("\n");
 
     std::printf("The 42 standard normals of one trial alone, ns per lane, 16 lanes on %s: as the Agent draws them "
                 "(the scalar ziggurat), as the Population does (the fast path for all lanes, the slow path for each "
