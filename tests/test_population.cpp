@@ -121,6 +121,20 @@ TEST_CASE("hybrid: a lane restored to a snapshot from before its switch, after i
     for (int t = 40; t < 51; ++t) REQUIRE(srl_test::trial(pair, feed, RunOptions{}, t, srl_test::DirectStep{}, refusals));
     CHECK(srl_test::check_snapshots(pair, "11 trials after the restore"));
     CHECK(A::validate(pair.pop->lane_snapshot(1)) == srl::Status::ok);
+    // before the switch a synapse-level sigma that is not 0 is refused, as the Agent refuses it
+    // (validate() alone takes it), and the lane is left as it was; after the switch it is taken
+    A::Snapshot live_sigma = early;
+    live_sigma.sigma[A::count_at(A::first_level)] = 0.25;
+    const A::Snapshot lane_before = pair.pop->lane_snapshot(2);
+    CHECK(A::validate(live_sigma) == srl::Status::ok);
+    CHECK(pair.agents[2].restore(live_sigma) == srl::Status::invalid_snapshot);
+    CHECK(pair.pop->restore(2, live_sigma) == srl::Status::invalid_snapshot);
+    CHECK(srl_test::same_bits(pair.pop->lane_snapshot(2), lane_before));
+    A::Snapshot late = live_sigma;
+    late.trials = 20;
+    CHECK(pair.agents[2].restore(late) == srl::Status::ok);
+    CHECK(pair.pop->restore(2, late) == srl::Status::ok);
+    CHECK(srl_test::check_snapshots(pair, "after a restore past the switch"));
 }
 
 /// The saturation bound as docs/RELIABILITY.md states it: B = 2^(K - floor((ceil(log2 N) + 3) / 2)),
