@@ -2,11 +2,14 @@
 // The precision study's quantized-storage model (host/experiment: quantize.hpp, precision.hpp)
 // against hand-derived values: the formats' bounds and integer bits, saturation, the rounding
 // grid, stochastic rounding's mean, eps derived again within 16 sigma; one quantized store of
-// a real Agent's state; the double pass against the replication's own runs; the part files.
+// a real Agent's state; the double pass against the replication's own runs; the runs of a batch
+// in the lanes of one srl::Population against one Agent per run written out here, and the
+// batches' grouping derived by hand; the part files.
 #include <srl/host/dataset.hpp>
 #include <srl/host/experiment.hpp>
 #include <srl/host/precision.hpp>
 #include <srl/host/quantize.hpp>
+#include <srl/learners.hpp>
 #include <srl/srl.hpp>
 
 #include <catch2/catch.hpp>
@@ -16,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -269,6 +273,165 @@ TEST_CASE("run_precision_task: a quantized run stays within its formats' roundin
             if (bits == 8) CHECK(worst > 1e-4);
         }
     }
+}
+
+namespace {
+
+/// Learner L over `data` as one srl::Agent per run stores it: after construction and after every
+/// learn() the snapshot rounded to `split` (none: double) with the run's own quantizer, restored,
+/// and its ranges recorded; the windows' mean and sample standard deviation of the rewards.
+template <srl::LearnerId L, std::size_t In, std::size_t H, std::size_t J>
+srl::host::PrecisionLearner agent_run(const srl::host::Dataset& data, std::uint64_t seed, const srl::host::Split* split) {
+    using A = srl::AgentOf<L, double, In, H, J>;
+    A agent(srl::Params<double>{}, seed);
+    REQUIRE(agent.status() == srl::Status::ok);
+    Quantizer quantizer(seed);
+    srl::host::PrecisionLearner out;
+    typename A::Snapshot st{};
+    std::uint64_t stores = 0;
+    auto store = [&] {
+        st = agent.snapshot();
+        if (split != nullptr) {
+            srl::host::quantize_snapshot(st, *split, quantizer, out.counts);
+            REQUIRE(agent.restore(st) == srl::Status::ok);
+            ++stores;
+        }
+        srl::host::observe_ranges(st, out.max_abs);
+    };
+    store();
+    typename A::state_type state{};
+    typename A::action_type target{};
+    std::vector<double> rewards;
+    for (std::size_t t = 0; t < data.rows(); ++t) {
+        for (std::size_t i = 0; i < In; ++i) state[i] = data.input_row(t)[i];
+        for (std::size_t j = 0; j < J; ++j) target[j] = data.target_row(t)[j];
+        const double r = srl::reward(target, agent.act(state));
+        REQUIRE(agent.learn(r) == srl::Status::ok);
+        rewards.push_back(r);
+        store();
+    }
+    for (std::size_t w = 0; w < srl::host::window_count; ++w) {
+        const srl::host::WindowBounds b = srl::host::window_bounds(static_cast<srl::host::Window>(w), data.rows());
+        const double n = static_cast<double>(b.end - b.begin);
+        double sum = 0, ss = 0;
+        for (std::size_t t = b.begin; t < b.end; ++t) sum += rewards[t];
+        const double mean = sum / n;
+        for (std::size_t t = b.begin; t < b.end; ++t) ss += (rewards[t] - mean) * (rewards[t] - mean);
+        out.windows[w] = {mean, std::sqrt(ss / (n - 1))};
+    }
+    out.rounded = {stores * st.v.size(), stores * st.w.size(), stores * st.sigma.size(), stores * st.eps.size()};
+    out.sigmas = static_cast<std::uint32_t>(st.sigma.size());
+    for (const double s : st.sigma) out.sigma_zero += s == 0.0;
+    return out;
+}
+
+bool same(const srl::host::PrecisionLearner& a, const srl::host::PrecisionLearner& b) {
+    bool ok = a.max_abs == b.max_abs && a.counts.saturated == b.counts.saturated &&
+              a.counts.eps_bounded == b.counts.eps_bounded && a.rounded == b.rounded && a.sigma_zero == b.sigma_zero &&
+              a.sigmas == b.sigmas;
+    for (std::size_t w = 0; w < srl::host::window_count; ++w)
+        ok = ok && a.windows[w].mean == b.windows[w].mean && a.windows[w].sd == b.windows[w].sd;
+    return ok;
+}
+
+srl::host::Splits splits_of(const srl::host::Split& split) {
+    srl::host::Splits s;
+    s.fill(split);
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("run_precision_tasks: a batch's runs in lockstep are each run's own Agent, rounded and restored",
+          "[precision][population]") {
+    // 7 runs of shape 6x3 of both arms (9 lanes of the Population repeat the first and are dropped),
+    // in double and in two formats, one per arm: 12 bits, and a 4-to-8-bit one that saturates
+    // sigma and v and cuts eps to 16 sigma, so every count of the part is exercised.
+    srl::host::PrecisionConfig config;
+    config.trials = 200;
+    config.seed = 17;
+    const srl::host::Splits fine = splits_of({format_with(12, 2), format_with(12, 3), format_with(12, 1), format_with(12, 3)});
+    const srl::host::Splits coarse = splits_of({format_with(6, 1), format_with(8, 3), format_with(8, 0), format_with(6, 3)});
+    for (const int bits : {srl::host::double_bits, 12}) {
+        std::vector<srl::host::PrecisionTask> tasks;
+        std::vector<const srl::host::Splits*> splits;
+        for (std::size_t k = 0; k < 7; ++k) {
+            const srl::host::Arm arm = k % 3 == 0 ? srl::host::Arm::stanford : srl::host::Arm::puma;
+            tasks.push_back({bits, {arm, srl::host::Shape::s6x3}, 9 - k});
+            splits.push_back(bits == srl::host::double_bits ? nullptr : arm == srl::host::Arm::puma ? &fine : &coarse);
+        }
+        std::string error;
+        const auto batch = srl::host::run_precision_tasks(config, tasks, splits, &error);
+        INFO(error);
+        REQUIRE(batch);
+        REQUIRE(batch->size() == tasks.size());
+        std::uint64_t saturated = 0, bounded = 0;
+        for (std::size_t k = 0; k < tasks.size(); ++k) {
+            const srl::host::PrecisionResult& got = (*batch)[k];
+            CHECK(got.dataset.arm == tasks[k].dataset.arm);
+            CHECK(got.run == tasks[k].run);
+            CHECK(got.bits == bits);
+            CHECK(got.trials == config.trials);
+            const srl::host::Dataset data =
+                srl::host::generate(tasks[k].dataset.arm, tasks[k].dataset.shape, config.trials, config.seed, tasks[k].run);
+            const std::uint64_t seed = srl::host::agent_seed(config.seed, tasks[k].dataset, tasks[k].run);
+            srl::for_each_learner([&](auto id) {
+                constexpr std::size_t l = static_cast<std::size_t>(decltype(id)::value);
+                INFO("bits " << bits << ", task " << k << ", learner " << srl::learners[l].slug);
+                const auto expected = agent_run<decltype(id)::value, 6, 7, 3>(data, seed, splits[k] ? &(*splits[k])[l] : nullptr);
+                CHECK(same(got.learners[l], expected));
+                for (const std::uint64_t s : expected.counts.saturated) saturated += s;
+                bounded += expected.counts.eps_bounded;
+            });
+        }
+        if (bits != srl::host::double_bits) {
+            CHECK(saturated > 0);
+            CHECK(bounded > 0);
+        }
+        // one run alone (run_precision_task): the same as in the batch
+        const auto one = srl::host::run_precision_task(config, tasks[4].dataset, tasks[4].run, bits, splits[4], &error);
+        REQUIRE(one);
+        for (std::size_t l = 0; l < srl::learner_count; ++l) CHECK(same(one->learners[l], (*batch)[4].learners[l]));
+    }
+}
+
+TEST_CASE("run_precision_tasks: a batch of several formats or shapes, or too many runs, is refused", "[precision]") {
+    srl::host::PrecisionConfig config;
+    config.trials = 10;
+    const srl::host::DataSetId a{srl::host::Arm::puma, srl::host::Shape::s3x3};
+    const srl::host::DataSetId b{srl::host::Arm::puma, srl::host::Shape::s6x6};
+    const srl::host::Splits s = splits_of({format_with(8, 2), format_with(8, 2), format_with(8, 2), format_with(8, 2)});
+    std::string error;
+    CHECK_FALSE(srl::host::run_precision_tasks(config, {{8, a, 0}, {8, b, 0}}, {&s, &s}, &error));
+    CHECK_THAT(error, Catch::Contains("all of one format and network shape"));
+    CHECK_FALSE(srl::host::run_precision_tasks(config, {{8, a, 0}, {9, a, 1}}, {&s, &s}, &error));
+    CHECK_FALSE(srl::host::run_precision_tasks(config, {{8, a, 0}}, {nullptr}, &error));  // a format without splits
+    CHECK_FALSE(srl::host::run_precision_tasks(config, {{srl::host::double_bits, a, 0}}, {&s}, &error));
+    CHECK_FALSE(srl::host::run_precision_tasks(config, {}, {}, &error));
+    std::vector<srl::host::PrecisionTask> many;
+    for (std::size_t r = 0; r <= srl::host::population_lanes; ++r) many.push_back({8, a, r});
+    CHECK_FALSE(srl::host::run_precision_tasks(config, many, std::vector<const srl::host::Splits*>(many.size(), &s), &error));
+    CHECK(srl::host::run_precision_tasks(config, {{8, a, 0}}, {&s}, &error));
+}
+
+TEST_CASE("precision_batches: one format and network shape each, at most 16, in the order given", "[precision]") {
+    using srl::host::Arm;
+    using srl::host::Shape;
+    std::vector<srl::host::PrecisionTask> tasks;
+    for (std::size_t r = 0; r < 10; ++r) tasks.push_back({8, {Arm::puma, Shape::s6x6}, r});     // 0..9
+    for (std::size_t r = 0; r < 10; ++r) tasks.push_back({8, {Arm::stanford, Shape::s6x6}, r}); // 10..19
+    tasks.push_back({10, {Arm::puma, Shape::s6x6}, 0});                                         // 20
+    tasks.push_back({8, {Arm::puma, Shape::s3x3}, 0});                                          // 21
+    tasks.push_back({srl::host::double_bits, {Arm::puma, Shape::s3x3}, 1});                     // 22
+    std::vector<std::size_t> todo;
+    for (std::size_t i = tasks.size(); i-- > 0;)
+        if (i != 3) todo.push_back(i);  // backwards, without task 3
+    // formats in the order of their first task in todo (0, 8, 10), then shapes as host::batches
+    // orders them (3x3, 6x3, 6x6), within a batch the order of todo
+    const std::vector<std::vector<std::size_t>> expected = {
+        {22}, {21}, {19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4}, {2, 1, 0}, {20}};
+    CHECK(srl::host::precision_batches(tasks, todo) == expected);
+    CHECK(srl::host::precision_batches(tasks, {}).empty());
 }
 
 TEST_CASE("precision parts: round trip, and refused when corrupt, of another configuration or task", "[precision]") {

@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -207,24 +208,44 @@ int run_pass(const char* tool, const char* what, const std::vector<PrecisionTask
     if (already > 0 && !todo.empty())
         std::cerr << tool << ": " << what << ": resuming: " << already << " of " << tasks.size() << " runs already done\n";
     host::BackgroundWriter writer;
+    // Each pool task is a batch of runs of one format and network shape, computed in lockstep
+    // (host::run_precision_tasks: every run's results are those of its own Agent); one part per run.
+    const std::vector<std::vector<std::size_t>> batches = host::precision_batches(tasks, todo);
+    std::atomic<std::size_t> runs_done{0};
+    const auto batch_label = [&](std::size_t n) {
+        const std::vector<std::size_t>& b = batches[n];
+        std::string label = task_label(tasks[b.front()]);
+        if (b.size() > 1) label += " and " + std::to_string(b.size() - 1) + " more runs";
+        return label;
+    };
     host::TaskPool pool(
-        todo.size(),
+        batches.size(),
         [&](std::size_t n, std::string& why) {
-            const PrecisionTask& t = tasks[todo[n]];
-            auto r = host::run_precision_task(config, t.dataset, t.run, t.bits, splits(t), &why);
-            if (!r) return false;
-            if (!writer.put((parts / host::precision_part_name(t.bits, t.dataset, t.run)).string(),
-                            host::encode_precision_part(hash(t), *r))) {
-                why = "not written: " + writer.error();
-                return false;
+            const std::vector<std::size_t>& b = batches[n];
+            std::vector<PrecisionTask> batch;
+            std::vector<const host::Splits*> batch_splits;
+            for (const std::size_t i : b) {
+                batch.push_back(tasks[i]);
+                batch_splits.push_back(splits(tasks[i]));
             }
-            pass.results[todo[n]] = std::move(r);
+            auto r = host::run_precision_tasks(config, batch, batch_splits, &why);
+            if (!r) return false;
+            for (std::size_t k = 0; k < b.size(); ++k) {
+                const PrecisionTask& t = tasks[b[k]];
+                if (!writer.put((parts / host::precision_part_name(t.bits, t.dataset, t.run)).string(),
+                                host::encode_precision_part(hash(t), (*r)[k]))) {
+                    why = "not written: " + writer.error();
+                    return false;
+                }
+                pass.results[b[k]] = std::move((*r)[k]);
+                ++runs_done;
+            }
             return true;
         },
-        [&](std::size_t n) { return task_label(tasks[todo[n]]); });
-    const PoolRun ran = run_pool(tool, pool, writer, threads, todo.size(), tasks.size(), already,
-                                 config.trials * srl::learner_count, parts.string(),
-                                 [&](std::size_t n) { return task_label(tasks[todo[n]]); });
+        batch_label);
+    const PoolRun ran = run_pool(tool, pool, writer, threads, batches.size(), tasks.size(), already,
+                                 config.trials * srl::learner_count, parts.string(), batch_label,
+                                 [&] { return runs_done.load(); });
     const std::size_t done = already + writer.written();
     pass.computed = writer.written();
     pass.threads = ran.threads_started;

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iterator>
+#include <memory>
 #include <sstream>
 #include <tuple>
 
@@ -26,72 +27,120 @@ namespace {
 constexpr std::string_view magic = "SRLPREC1";
 
 // ------------------------------------------------------------ the runs
+// A lane's refusal: its lane and why ("construction: ...", "trial t: ...").
+struct LaneFailure {
+    std::size_t lane = 0;
+    std::string why;
+};
+
+// One learner over the batch's n runs in the lanes of one srl::Population (lane k the Agent of
+// seeds[k] over *data[k], bit for bit; the lanes from n up repeat lane 0, are never stored and
+// their results are dropped). After construction and after every learn() each of the n lanes'
+// stored values are rounded to its formats (*splits[k]; none in double) with its own quantizer and
+// loaded back (restore() validates them), then their ranges recorded: what one Agent per run does.
 template <class AgentType>
-bool run_learner(const Dataset& data, std::uint64_t seed, const Split* split, std::vector<double>& rewards,
-                 PrecisionLearner& out, std::string* error) {
-    AgentType agent(Params<double>{}, seed);
-    if (agent.status() != Status::ok) {
-        if (error) *error = std::string("construction: ") + to_string(agent.status());
-        return false;
+bool run_learner(const Dataset* const* data, const std::uint64_t* seeds, const Split* const* splits, std::size_t n,
+                 std::vector<double>* rewards, PrecisionLearner* const* out, LaneFailure& failed) {
+    constexpr std::size_t Lanes = population_lanes;
+    using P = Population<AgentType, Lanes>;
+    std::array<std::uint64_t, Lanes> lane_seeds{};
+    std::array<const Dataset*, Lanes> lane_data{};
+    for (std::size_t k = 0; k < Lanes; ++k) {
+        lane_seeds[k] = seeds[k < n ? k : 0];
+        lane_data[k] = data[k < n ? k : 0];
     }
-    Quantizer quantizer(seed);
-    typename AgentType::Snapshot st = agent.snapshot();
-    std::size_t stores = 0;
-    // After construction and after every learn(): the stored values rounded to their formats
-    // and loaded back (restore() validates them), then their ranges recorded.
-    auto store = [&](std::size_t trial) {
-        st = agent.snapshot();
-        if (split != nullptr) {
-            quantize_snapshot(st, *split, quantizer, out.counts);
-            const Status s = agent.restore(st);
-            if (s != Status::ok) {
-                if (error)
-                    *error = "trial " + std::to_string(trial) + ": the quantized state was refused (" + to_string(s) + ")";
-                return false;
-            }
-            ++stores;
+    const auto pop = std::make_unique<P>(Params<double>{}, lane_seeds);  // tens of KiB: not on the stack
+    for (std::size_t k = 0; k < n; ++k) {
+        if (pop->status(k) != Status::ok) {
+            failed = {k, std::string("construction: ") + to_string(pop->status(k))};
+            return false;
         }
-        observe_ranges(st, out.max_abs);
+    }
+    std::vector<Quantizer> quantizers;
+    quantizers.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) quantizers.emplace_back(seeds[k]);
+    typename AgentType::Snapshot st{};
+    auto store = [&](std::size_t trial) {
+        for (std::size_t k = 0; k < n; ++k) {
+            st = pop->lane_snapshot(k);
+            if (splits[k] != nullptr) {
+                quantize_snapshot(st, *splits[k], quantizers[k], out[k]->counts);
+                const Status s = pop->restore(k, st);
+                if (s != Status::ok) {
+                    failed = {k, "trial " + std::to_string(trial) + ": the quantized state was refused (" + to_string(s) + ")"};
+                    return false;
+                }
+            }
+            observe_ranges(st, out[k]->max_abs);
+        }
         return true;
     };
     if (!store(0)) return false;
-    typename AgentType::state_type state{};
-    typename AgentType::action_type target{};
-    for (std::size_t t = 0; t < data.rows(); ++t) {
-        const double* in = data.input_row(t);
-        const double* tg = data.target_row(t);
-        for (std::size_t i = 0; i < state.size(); ++i) state[i] = in[i];
-        for (std::size_t j = 0; j < target.size(); ++j) target[j] = tg[j];
-        const auto& action = agent.act(state);
-        const double r = srl::reward(target, action);
-        const Status s = agent.learn(r);
-        if (agent.status() != Status::ok || s != Status::ok) {
-            if (error) *error = "trial " + std::to_string(t) + ": " + to_string(agent.status());
-            return false;
+    const std::size_t rows = lane_data[0]->rows();
+    std::array<typename AgentType::state_type, Lanes> states{};
+    std::array<typename AgentType::action_type, Lanes> targets{};
+    std::array<double, Lanes> r{};
+    for (std::size_t t = 0; t < rows; ++t) {
+        for (std::size_t k = 0; k < Lanes; ++k) {
+            const double* in = lane_data[k]->input_row(t);
+            const double* tg = lane_data[k]->target_row(t);
+            for (std::size_t i = 0; i < AgentType::inputs; ++i) states[k][i] = in[i];
+            for (std::size_t j = 0; j < AgentType::outputs; ++j) targets[k][j] = tg[j];
         }
-        rewards[t] = r;
+        const auto& actions = pop->act(states);
+        for (std::size_t k = 0; k < n; ++k) {
+            if (pop->status(k) != Status::ok) {
+                failed = {k, "trial " + std::to_string(t) + ": " + to_string(pop->status(k))};
+                return false;
+            }
+        }
+        for (std::size_t k = 0; k < Lanes; ++k) r[k] = srl::reward(targets[k], actions[k]);
+        pop->learn(r);
+        for (std::size_t k = 0; k < n; ++k) {
+            if (pop->status(k) != Status::ok) {
+                failed = {k, "trial " + std::to_string(t) + ": " + to_string(pop->status(k))};
+                return false;
+            }
+            rewards[k][t] = r[k];
+        }
         if (!store(t + 1)) return false;
     }
-    for (std::size_t w = 0; w < window_count; ++w)
-        out.windows[w] = detail::window_stats(rewards, window_bounds(static_cast<Window>(w), data.rows()));
-    out.rounded = {stores * st.v.size(), stores * st.w.size(), stores * st.sigma.size(), stores * st.eps.size()};
-    out.sigmas = static_cast<std::uint32_t>(st.sigma.size());
-    out.sigma_zero = static_cast<std::uint32_t>(std::count(st.sigma.begin(), st.sigma.end(), 0.0));
+    const std::size_t stores = rows + 1;
+    for (std::size_t k = 0; k < n; ++k) {
+        PrecisionLearner& o = *out[k];
+        for (std::size_t w = 0; w < window_count; ++w)
+            o.windows[w] = detail::window_stats(rewards[k], window_bounds(static_cast<Window>(w), rows));
+        st = pop->lane_snapshot(k);  // the last store's values, as loaded
+        const std::size_t rounded = splits[k] != nullptr ? stores : 0;
+        o.rounded = {rounded * st.v.size(), rounded * st.w.size(), rounded * st.sigma.size(), rounded * st.eps.size()};
+        o.sigmas = static_cast<std::uint32_t>(st.sigma.size());
+        o.sigma_zero = static_cast<std::uint32_t>(std::count(st.sigma.begin(), st.sigma.end(), 0.0));
+    }
     return true;
 }
 
+// Every learner over the batch's runs (one network shape), learner by learner.
 template <std::size_t In, std::size_t H, std::size_t J>
-bool run_shape(const Dataset& data, std::uint64_t seed, const Splits* splits, PrecisionResult& out,
-               std::string* error) {
-    std::vector<double> rewards(data.rows());
+bool run_shape(const Dataset* const* data, const std::uint64_t* seeds, const Splits* const* splits,
+               std::size_t n, std::vector<PrecisionResult>& results, std::string* error, std::size_t& failed_lane) {
+    std::vector<std::vector<double>> rewards(n, std::vector<double>(data[0]->rows()));
+    std::vector<const Split*> lane_splits(n);
+    std::vector<PrecisionLearner*> out(n);
     bool ok = true;
     for_each_learner([&](auto id) {
         constexpr LearnerId L = decltype(id)::value;
         constexpr std::size_t l = static_cast<std::size_t>(L);
         if (!ok) return;
-        ok = run_learner<AgentOf<L, double, In, H, J>>(data, seed, splits ? &(*splits)[l] : nullptr, rewards,
-                                                         out.learners[l], error);
-        if (!ok && error) *error = std::string(learners[l].slug) + ", " + *error;
+        for (std::size_t k = 0; k < n; ++k) {
+            lane_splits[k] = splits[k] != nullptr ? &(*splits[k])[l] : nullptr;
+            out[k] = &results[k].learners[l];
+        }
+        LaneFailure failed;
+        ok = run_learner<AgentOf<L, double, In, H, J>>(data, seeds, lane_splits.data(), n, rewards.data(), out.data(), failed);
+        if (!ok) {
+            failed_lane = failed.lane;
+            if (error) *error = std::string(learners[l].slug) + ", " + failed.why;
+        }
     });
     return ok;
 }
@@ -138,31 +187,62 @@ Splits splits_for(const Ranges& ranges, int bits, const PrecisionConfig& config)
     return s;
 }
 
-std::optional<PrecisionResult> run_precision_task(const PrecisionConfig& config, DataSetId dataset, std::size_t run,
-                                                  int bits, const Splits* splits, std::string* error) {
-    PrecisionResult result;
-    result.dataset = dataset;
-    result.run = run;
-    result.bits = bits;
-    result.trials = config.trials;
-    const Dataset data = generate(dataset.arm, dataset.shape, config.trials, config.seed, run);
-    const std::uint64_t seed = agent_seed(config.seed, dataset, run);
+std::optional<std::vector<PrecisionResult>> run_precision_tasks(const PrecisionConfig& config,
+                                                               const std::vector<PrecisionTask>& tasks,
+                                                               const std::vector<const Splits*>& splits,
+                                                               std::string* error) {
+    bool one_kind = !tasks.empty() && tasks.size() <= population_lanes && splits.size() == tasks.size();
+    for (std::size_t k = 0; one_kind && k < tasks.size(); ++k)
+        one_kind = tasks[k].bits == tasks[0].bits && tasks[k].dataset.shape == tasks[0].dataset.shape &&
+                   (splits[k] == nullptr) == (tasks[k].bits == double_bits);
+    if (!one_kind) {
+        if (error)
+            *error = "run_precision_tasks: " + std::to_string(tasks.size()) + " tasks and " +
+                     std::to_string(splits.size()) + " splits (1 to " + std::to_string(population_lanes) +
+                     " tasks, all of one format and network shape, with splits for a quantized format only)";
+        return std::nullopt;
+    }
+    const std::size_t n = tasks.size();
+    std::vector<Dataset> data;
+    std::vector<const Dataset*> lanes;
+    std::vector<std::uint64_t> seeds;
+    data.reserve(n);
+    std::vector<PrecisionResult> results(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const PrecisionTask& t = tasks[k];
+        data.push_back(generate(t.dataset.arm, t.dataset.shape, config.trials, config.seed, t.run));
+        seeds.push_back(agent_seed(config.seed, t.dataset, t.run));
+        results[k].dataset = t.dataset;
+        results[k].run = t.run;
+        results[k].bits = t.bits;
+        results[k].trials = config.trials;
+    }
+    for (const Dataset& d : data) lanes.push_back(&d);
     std::string why;
+    std::size_t failed = 0;
     bool ok = false;
-    switch (dataset.shape) {
-#define SRL_SHAPE(in, hidden, outputs)                                                        \
-    case Shape::s##in##x##outputs:                                                            \
-        ok = run_shape<in, hidden, outputs>(data, seed, splits, result, &why);                \
+    switch (tasks[0].dataset.shape) {
+#define SRL_SHAPE(in, hidden, outputs)                                                                   \
+    case Shape::s##in##x##outputs:                                                                       \
+        ok = run_shape<in, hidden, outputs>(lanes.data(), seeds.data(), splits.data(), n, results, &why, failed); \
         break;
 #include <srl/host/datasets.def>
     }
     if (!ok) {
+        const PrecisionTask& t = tasks[failed < n ? failed : 0];
         if (error)
-            *error = format_label(bits) + " " + std::string(to_string(dataset.arm)) + " " +
-                     std::string(to_string(dataset.shape)) + " run " + std::to_string(run) + ": " + why;
+            *error = format_label(t.bits) + " " + std::string(to_string(t.dataset.arm)) + " " +
+                     std::string(to_string(t.dataset.shape)) + " run " + std::to_string(t.run) + ": " + why;
         return std::nullopt;
     }
-    return result;
+    return results;
+}
+
+std::optional<PrecisionResult> run_precision_task(const PrecisionConfig& config, DataSetId dataset, std::size_t run,
+                                                  int bits, const Splits* splits, std::string* error) {
+    auto one = run_precision_tasks(config, {PrecisionTask{bits, dataset, run}}, {splits}, error);
+    if (!one) return std::nullopt;
+    return std::move(one->front());
 }
 
 // ------------------------------------------------------------ tasks and parts
@@ -171,6 +251,23 @@ std::vector<PrecisionTask> precision_grid(const std::vector<int>& bits, std::siz
     for (const int b : bits)
         for (const TaskId& t : grid(runs)) tasks.push_back({b, t.dataset, t.run});
     return tasks;
+}
+
+std::vector<std::vector<std::size_t>> precision_batches(const std::vector<PrecisionTask>& tasks,
+                                                       const std::vector<std::size_t>& todo) {
+    std::vector<int> formats;  // in the order of their first task in todo
+    for (const std::size_t i : todo)
+        if (std::find(formats.begin(), formats.end(), tasks[i].bits) == formats.end()) formats.push_back(tasks[i].bits);
+    std::vector<TaskId> runs;  // the tasks as the replication's, for its grouping rule
+    for (const PrecisionTask& t : tasks) runs.push_back({t.dataset, t.run});
+    std::vector<std::vector<std::size_t>> out;
+    for (const int b : formats) {
+        std::vector<std::size_t> of_format;
+        for (const std::size_t i : todo)
+            if (tasks[i].bits == b) of_format.push_back(i);
+        for (std::vector<std::size_t>& batch : batches(runs, of_format)) out.push_back(std::move(batch));
+    }
+    return out;
 }
 
 std::string precision_part_name(int bits, DataSetId dataset, std::size_t run) {

@@ -71,18 +71,32 @@ Ranges ranges_of(const std::vector<const PrecisionResult*>& double_runs);
 /// fraction bits.
 Splits splits_for(const Ranges& ranges, int bits, const PrecisionConfig& config);
 
-/// Runs every learner on run `run` of the data set: in double when `splits` is null, else with
-/// the learners' quantities stored in their formats. Nullopt with `error` on a failure (a
-/// learner refusing a step or a quantized state).
-std::optional<PrecisionResult> run_precision_task(const PrecisionConfig& config, DataSetId dataset, std::size_t run,
-                                                  int bits, const Splits* splits, std::string* error);
-
 // ---- tasks and part files
 struct PrecisionTask {
     int bits;  ///< double_bits for the double pass
     DataSetId dataset;
     std::size_t run;
 };
+
+/// Runs every learner on each task's run of its data set, the runs of a learner in the lanes of
+/// one srl::Population (each lane bit for bit the single Agent of its run, rounded and restored
+/// after every trial as that Agent would be): in double when the tasks' format is double_bits
+/// (splits[k] null), else with the learners' quantities of task k stored in *splits[k]. The
+/// tasks: 1 to population_lanes, all of one format and network shape (precision_batches). The
+/// results in the order of the tasks; nullopt with `error` on a failure (a learner refusing a
+/// step or a quantized state), naming the task, learner and trial.
+std::optional<std::vector<PrecisionResult>> run_precision_tasks(const PrecisionConfig& config,
+                                                               const std::vector<PrecisionTask>& tasks,
+                                                               const std::vector<const Splits*>& splits,
+                                                               std::string* error);
+/// run_precision_tasks for one run of a data set.
+std::optional<PrecisionResult> run_precision_task(const PrecisionConfig& config, DataSetId dataset, std::size_t run,
+                                                  int bits, const Splits* splits, std::string* error);
+/// The tasks `todo` (indices into `tasks`) in batches for run_precision_tasks: of one format
+/// and network shape (both arms), at most population_lanes each, in the order given within each
+/// (the replication's batches, per format).
+std::vector<std::vector<std::size_t>> precision_batches(const std::vector<PrecisionTask>& tasks,
+                                                       const std::vector<std::size_t>& todo);
 /// The quantized pass in canonical order: format (as given), then data set, then run.
 std::vector<PrecisionTask> precision_grid(const std::vector<int>& bits, std::size_t runs);
 /// <format>-<arm>-<shape>-run<k>.part, e.g. b08-puma-3x3-run4.part, double-puma-3x3-run4.part.
