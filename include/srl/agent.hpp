@@ -517,15 +517,7 @@ public:
     /// Replaces the learned state. Rejected (invalid_snapshot, nothing changed) when
     /// validate(st) is not ok. Any pending act() is cancelled.
     Status restore(const Snapshot& st) noexcept {
-        if (!params_ok()) return status_ = Status::invalid_params;
-        if (validate(st) != Status::ok) return status_ = Status::invalid_snapshot;
-        if constexpr (hybrid) {
-            if (st.trials < switch_at()) {  // before the switch only the first level's sigmas live
-                for (std::size_t s = count_at(first_level); s < sigma_count; ++s) {
-                    if (!(st.sigma[s] == zero()) || !(st.eps[s] == zero())) return status_ = Status::invalid_snapshot;
-                }
-            }
-        }
+        if (const Status s = admits(st, params_ok(), switch_at()); s != Status::ok) return status_ = s;
         v_[bank_] = st.v;
         w_[bank_] = st.w;
         sigma_[bank_] = st.sigma;
@@ -541,6 +533,25 @@ public:
         trials_ = st.trials;
         pending_ = false;
         return status_ = Status::ok;
+    }
+
+    /// restore()'s verdict on st for an Agent whose Params are good (good_params) and, a hybrid,
+    /// that switches at trial switch_trial: invalid_params, else invalid_snapshot when validate()
+    /// refuses st or (a hybrid) a snapshot from before the switch has a sigma or eps of the
+    /// synapse level that is not 0, else ok. srl::Population checks its lanes' snapshots by it.
+    static Status admits(const Snapshot& st, bool good_params, std::uint64_t switch_trial) noexcept {
+        if (!good_params) return Status::invalid_params;
+        if (validate(st) != Status::ok) return Status::invalid_snapshot;
+        if constexpr (hybrid) {
+            if (st.trials < switch_trial) {  // before the switch only the first level's sigmas live
+                for (std::size_t s = count_at(first_level); s < sigma_count; ++s) {
+                    if (!(st.sigma[s] == zero()) || !(st.eps[s] == zero())) return Status::invalid_snapshot;
+                }
+            }
+        } else {
+            (void)switch_trial;
+        }
+        return Status::ok;
     }
 
     /// Index s of the sigma parameter behind synapse kj (see the draw-order contract above).

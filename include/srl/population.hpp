@@ -198,7 +198,7 @@ public:
     /// a lane >= Lanes: invalid_snapshot). Any pending act() of the lane is cancelled.
     Status restore(std::size_t lane, const Snapshot& st) noexcept {
         if (lane >= Lanes) return Status::invalid_snapshot;
-        const Status s = admits(st);
+        const Status s = A::admits(st, params_ok_, switch_at_);  // Agent::restore's checks, without an Agent
         if (s == Status::ok) {
             load(lane, st);
             pending_[lane] = 0U;
@@ -223,22 +223,6 @@ private:
         } else {
             return A(params_, seed);
         }
-    }
-
-    /// Agent::restore()'s checks, without an Agent: invalid_params if the Params are bad, else
-    /// invalid_snapshot when Agent::validate() refuses `st` or (a hybrid) a snapshot from before
-    /// the switch has a sigma or eps of the synapse level that is not 0; else ok.
-    Status admits(const Snapshot& st) const noexcept {
-        if (!params_ok_) return Status::invalid_params;
-        if (A::validate(st) != Status::ok) return Status::invalid_snapshot;
-        if constexpr (hybrid) {
-            if (st.trials < switch_at_) {  // before the switch only the first level's sigmas live
-                for (std::size_t s = A::count_at(first_level); s < S; ++s) {
-                    if (!(st.sigma[s] == zero()) || !(st.eps[s] == zero())) return Status::invalid_snapshot;
-                }
-            }
-        }
-        return Status::ok;
     }
 
     void load(std::size_t l, const Snapshot& st) noexcept {
