@@ -198,8 +198,7 @@ public:
     /// a lane >= Lanes: invalid_snapshot). Any pending act() of the lane is cancelled.
     Status restore(std::size_t lane, const Snapshot& st) noexcept {
         if (lane >= Lanes) return Status::invalid_snapshot;
-        A check = make_agent(0);
-        const Status s = check.restore(st);
+        const Status s = A::admits(st, params_ok_, switch_at_);  // Agent::restore's checks, without an Agent
         if (s == Status::ok) {
             load(lane, st);
             pending_[lane] = 0U;
