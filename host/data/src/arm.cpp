@@ -63,24 +63,6 @@ std::optional<Shape> parse_shape(std::string_view name, std::string* error) {
     return std::nullopt;
 }
 
-std::size_t input_count(Shape shape) noexcept {
-    switch (shape) {
-#define SRL_SHAPE(in, hidden, out) \
-    case Shape::s##in##x##out: return in;
-#include <srl/host/datasets.def>
-    }
-    return 0;
-}
-
-std::size_t target_count(Shape shape) noexcept {
-    switch (shape) {
-#define SRL_SHAPE(in, hidden, out) \
-    case Shape::s##in##x##out: return out;
-#include <srl/host/datasets.def>
-    }
-    return 0;
-}
-
 std::vector<std::string_view> input_names(Shape shape) {
     if (shape == Shape::s3x3) return {"x", "y", "z"};
     return {"x", "y", "z", "roll", "pitch", "yaw"};

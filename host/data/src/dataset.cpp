@@ -2,6 +2,8 @@
 #include <srl/host/dataset.hpp>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace srl::host {
 namespace {
@@ -46,6 +48,16 @@ private:
     }
     std::uint64_t s_[4]{};
 };
+
+// The 3x3 sets' dataset_frame as far as its position goes: both chains without their last two
+// frames, tn(t5, 0) and rz(t6, 0), which have no translation. Their product keeps the position
+// column exactly (x * 1 plus three products with 0 is x, but for the sign of a zero), and
+// scale_pose adds 1 to every coordinate, so the data's bits are those of the full chain.
+Eigen::Matrix4d position_frame(Arm arm, const Joints& q) {
+    if (arm == Arm::puma) return puma_chain(q, 4);
+    Eigen::Matrix4d a = tp(q[0], 0.0) * tn(q[1], 0.5);
+    return a * tp(0.0, q[2]);  // the 3x3 set's t4 = 0
+}
 
 }  // namespace
 
@@ -118,11 +130,13 @@ std::uint64_t stream_seed(std::uint64_t seed, Arm arm, Shape shape, std::size_t 
 }
 
 Dataset generate(Arm arm, Shape shape, std::size_t trials, std::uint64_t seed, std::size_t run) {
-    Dataset data(arm, shape, trials);
     Xoshiro256 rng(stream_seed(seed, arm, shape, run));
     const std::size_t half = trials / 2;
     const std::size_t n_in = input_count(shape);
     const std::size_t n_out = target_count(shape);
+    // every value is written once, in order: reserved, not zero-filled first
+    std::vector<double> values;
+    values.reserve(trials * (n_in + n_out));
 
     Range ranges[2][6];
     for (std::size_t j = 0; j < 6; ++j) {
@@ -137,15 +151,14 @@ Dataset generate(Arm arm, Shape shape, std::size_t trials, std::uint64_t seed, s
         for (std::size_t j = 0; j < 6; ++j) {
             q[j] = r[j].lo + (r[j].hi - r[j].lo) * rng.uniform();
         }
-        const Eigen::Matrix4d a = dataset_frame(arm, shape, q);
-        // 3x3 sets use the position only: skip the (costly) angles.
+        // 3x3 sets use the position only: skip the (costly) angles and the last two frames.
+        const Eigen::Matrix4d a = n_in == 3 ? position_frame(arm, q) : dataset_frame(arm, shape, q);
         const Pose pose = n_in == 3 ? Pose{a(0, 3), a(1, 3), a(2, 3), 0.0, 0.0, 0.0} : pose_of(a);
         const std::array<double, 6> in = scale_pose(arm, pose);
-        double* row = data.row_data(i);
-        for (std::size_t c = 0; c < n_in; ++c) row[c] = in[c];
-        for (std::size_t c = 0; c < n_out; ++c) row[n_in + c] = scale_joint(arm, c, q[c]);
+        for (std::size_t c = 0; c < n_in; ++c) values.push_back(in[c]);
+        for (std::size_t c = 0; c < n_out; ++c) values.push_back(scale_joint(arm, c, q[c]));
     }
-    return data;
+    return Dataset(arm, shape, std::move(values));
 }
 
 }  // namespace srl::host

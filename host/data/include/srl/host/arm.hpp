@@ -41,8 +41,23 @@ std::string_view display_name(Arm arm) noexcept;
 std::optional<Arm> parse_arm(std::string_view name, std::string* error = nullptr);
 std::optional<Shape> parse_shape(std::string_view name, std::string* error = nullptr);
 
-std::size_t input_count(Shape shape) noexcept;   // 3 or 6
-std::size_t target_count(Shape shape) noexcept;  // 3 or 6
+// 3 or 6: inline, as Dataset's accessors call them for every row.
+constexpr std::size_t input_count(Shape shape) noexcept {
+    switch (shape) {
+#define SRL_SHAPE(in, hidden, out) \
+    case Shape::s##in##x##out: return in;
+#include "datasets.def"
+    }
+    return 0;
+}
+constexpr std::size_t target_count(Shape shape) noexcept {
+    switch (shape) {
+#define SRL_SHAPE(in, hidden, out) \
+    case Shape::s##in##x##out: return out;
+#include "datasets.def"
+    }
+    return 0;
+}
 
 // Column names: inputs x,y,z[,roll,pitch,yaw]; targets t1,t2,t3 (PUMA) or t1,t2,d3
 // (Stanford), followed by t4,t5,t6 for 6x6.

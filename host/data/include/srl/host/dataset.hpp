@@ -10,6 +10,7 @@
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace srl::host {
@@ -39,6 +40,12 @@ public:
     // `rows` rows of zeros.
     Dataset(Arm arm, Shape shape, std::size_t rows)
         : arm_{arm}, shape_{shape}, rows_{rows}, values_(rows * (input_count(shape) + target_count(shape)), 0.0) {}
+    // The rows in `values` (rows * columns values, row-major), taken over without a copy.
+    Dataset(Arm arm, Shape shape, std::vector<double>&& values) noexcept
+        : arm_{arm}, shape_{shape}, rows_{values.size() / (input_count(shape) + target_count(shape))},
+          values_(std::move(values)) {
+        assert(values_.size() == rows_ * columns());
+    }
 
     Arm arm() const noexcept { return arm_; }
     Shape shape() const noexcept { return shape_; }
