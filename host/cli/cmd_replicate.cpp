@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <new>
 #include <optional>
 #include <string>
@@ -80,29 +81,52 @@ std::string report_files(const std::string& study, bool report, bool figures) {
 
 // Writes runs.csv, curves.csv and run_curves.csv from a complete grid, then manifest.json (with their SHA-256),
 // then the report (table1.md, stats.md, figures; or a study's), which reads the manifest.
-int finalize(const char* tool, const fs::path& out, const ExperimentConfig& config, std::size_t runs,
-             const std::vector<TaskResult>& results, json manifest, bool report, bool figures,
-             const std::string& study) {
+// `results`: every task's windows (their rewards are in `sums`).
+int finalize(const char* tool, const fs::path& out, const ExperimentConfig& config,
+             const std::vector<TaskResult>& results, const host::CurveSums& sums, json manifest, bool report,
+             bool figures, const std::string& study) {
     std::string error;
     const std::vector<std::string> labels = host::learner_labels(config);
+    // each file read back for the manifest's SHA-256 by the thread that wrote it
+    json described = json::object();
+    const auto write_and_describe = [&](const char* name, const auto& write, json& entry, std::string& why) {
+        if (!write((out / name).string(), &why)) return false;
+        if (describe_output(out / name, entry, why)) return true;
+        why = "reading back " + why;
+        return false;
+    };
     try {
         // curves.csv, the largest, on a thread of its own beside the other two
         std::string curves_error;
+        json curves_entry;
         bool curves_ok = false;
         bool curves_memory = false;
         std::thread curves([&] {
             try {
-                curves_ok = host::write_curves_csv((out / "curves.csv").string(), labels, results, runs, config.trials,
-                                                   &curves_error);
+                curves_ok = write_and_describe(
+                    "curves.csv",
+                    [&](const std::string& path, std::string* why) {
+                        return host::write_curves_csv(path, labels, sums, why);
+                    },
+                    curves_entry, curves_error);
             } catch (const std::bad_alloc&) {
                 curves_memory = true;
             }
         });
         bool ok = false;
         try {
-            ok = host::write_runs_csv((out / "runs.csv").string(), labels, results, &error) &&
-                 host::write_run_curves_csv((out / "run_curves.csv").string(), labels, results, runs, config.trials,
-                                            &error);
+            ok = write_and_describe(
+                     "runs.csv",
+                     [&](const std::string& path, std::string* why) {
+                         return host::write_runs_csv(path, labels, results, why);
+                     },
+                     described["runs.csv"], error) &&
+                 write_and_describe(
+                     "run_curves.csv",
+                     [&](const std::string& path, std::string* why) {
+                         return host::write_run_curves_csv(path, labels, sums, why);
+                     },
+                     described["run_curves.csv"], error);
         } catch (...) {
             curves.join();
             throw;
@@ -113,6 +137,7 @@ int finalize(const char* tool, const fs::path& out, const ExperimentConfig& conf
             std::cerr << tool << ": error: " << (ok ? curves_error : error) << '\n';
             return exit_failure;
         }
+        described["curves.csv"] = std::move(curves_entry);
     } catch (const std::system_error& e) {  // no thread for curves.csv
         std::cerr << tool << ": error: cannot start a thread to write curves.csv: " << e.what() << '\n';
         return exit_failure;
@@ -121,7 +146,9 @@ int finalize(const char* tool, const fs::path& out, const ExperimentConfig& conf
                   << " runs of " << config.trials << " trials\n";
         return exit_failure;
     }
-    if (!write_manifest(tool, out, std::move(manifest), {"runs.csv", "curves.csv", "run_curves.csv"})) return exit_failure;
+    if (!write_manifest(tool, out, std::move(manifest), {"runs.csv", "curves.csv", "run_curves.csv"},
+                        std::move(described)))
+        return exit_failure;
     if (!report) return exit_ok;
     return study.empty() ? run_report(tool, replicate_report, out, figures)
                          : run_report(tool, study_report, out, figures, study);
@@ -134,9 +161,18 @@ struct PartsFound {
     std::vector<std::string> blocked;       // a part name taken by a folder or an unreadable file
 };
 
-// Loads the part of every task that has a valid one under `dirs`.
+// Adds a task's rewards to the curves' sums and drops them (the task keeps its windows): the
+// grid's rewards are not all kept until the end. False for a task added before.
+bool add_rewards(host::CurveSums& sums, TaskResult& task) {
+    if (!sums.add(task)) return false;
+    for (host::LearnerResult& l : task.learners) std::vector<std::uint32_t>().swap(l.rewards);
+    return true;
+}
+
+// Loads the part of every task that has a valid one under `dirs`, its rewards into `sums`.
 PartsFound load_parts(const std::vector<fs::path>& dirs, const std::vector<TaskId>& tasks, std::uint64_t hash,
-                      std::size_t trials, std::size_t learners, std::vector<std::optional<TaskResult>>& results) {
+                      std::size_t trials, std::size_t learners, std::vector<std::optional<TaskResult>>& results,
+                      host::CurveSums& sums) {
     PartsFound found;
     for (std::size_t i = 0; i < tasks.size(); ++i) {
         for (const fs::path& d : dirs) {
@@ -148,6 +184,10 @@ PartsFound load_parts(const std::vector<fs::path>& dirs, const std::vector<TaskI
                  r.result->dataset.shape != tasks[i].dataset.shape)) {
                 r.state = host::PartState::invalid;
                 r.error = "'" + p.string() + "': holds another task";
+            }
+            if (r.state == host::PartState::ok && !add_rewards(sums, *r.result)) {
+                r.state = host::PartState::invalid;
+                r.error = "'" + p.string() + "': the same task as a part loaded before";
             }
             if (r.state == host::PartState::ok) {
                 results[i] = std::move(r.result);
@@ -205,7 +245,9 @@ int run_grid(const char* tool, const GridOptions& o, const GridJob& job) {
 
     // resume: what a previous run of this command completed is on disk
     std::vector<std::optional<TaskResult>> results(mine.size());
-    const PartsFound found = load_parts({out}, mine, hash, o.trials, learner_total, results);
+    host::CurveSums sums(o.runs, o.trials, learner_total);
+    std::mutex sums_mutex;
+    const PartsFound found = load_parts({out}, mine, hash, o.trials, learner_total, results, sums);
     if (!found.blocked.empty()) {
         for (const std::string& b : found.blocked) std::cerr << tool << ": error: " << b << '\n';
         return exit_failure;
@@ -244,6 +286,13 @@ int run_grid(const char* tool, const GridOptions& o, const GridJob& job) {
                                 host::encode_part(hash, (*r)[k]))) {
                     why = "not written: " + writer.error();
                     return false;
+                }
+                {
+                    const std::lock_guard<std::mutex> hold(sums_mutex);
+                    if (!add_rewards(sums, (*r)[k])) {
+                        why = "internal: " + host::task_name(mine[i]) + " computed twice";
+                        return false;
+                    }
                 }
                 results[i] = std::move((*r)[k]);
                 ++runs_done;
@@ -298,7 +347,8 @@ int run_grid(const char* tool, const GridOptions& o, const GridJob& job) {
     std::vector<TaskResult> complete;
     complete.reserve(results.size());
     for (auto& r : results) complete.push_back(std::move(*r));
-    const int rc = finalize(tool, out, config, o.runs, complete, manifest, !o.no_report, !o.no_figures, job.study);
+    const int rc =
+        finalize(tool, out, config, complete, sums, manifest, !o.no_report, !o.no_figures, job.study);
     if (rc == exit_ok)
         std::printf("results in %s: runs.csv curves.csv run_curves.csv manifest.json%s\n", out.string().c_str(),
                     report_files(job.study, !o.no_report, !o.no_figures).c_str());
@@ -463,7 +513,8 @@ int run_merge(const MergeOptions& o) {
     parse_config(*config, c, runs, error);  // checked above
     const std::vector<TaskId> all = host::grid(runs);
     std::vector<std::optional<TaskResult>> results(all.size());
-    const PartsFound found = load_parts(dirs, all, host::config_hash(c), c.trials, c.learners.size(), results);
+    host::CurveSums sums(runs, c.trials, c.learners.size());
+    const PartsFound found = load_parts(dirs, all, host::config_hash(c), c.trials, c.learners.size(), results, sums);
     if (!found.blocked.empty() || !found.invalid.empty()) {
         const auto& unusable = found.blocked.empty() ? found.invalid : found.blocked;
         for (std::size_t i = 0; i < unusable.size() && i < 3; ++i)
@@ -489,7 +540,7 @@ int run_merge(const MergeOptions& o) {
     std::vector<TaskResult> complete;
     complete.reserve(results.size());
     for (auto& r : results) complete.push_back(std::move(*r));
-    const int rc = finalize(tool, out, c, runs, complete, manifest, !o.no_report, !o.no_figures, study);
+    const int rc = finalize(tool, out, c, complete, sums, manifest, !o.no_report, !o.no_figures, study);
     if (rc == exit_ok) std::printf("merged %zu folders (%zu runs) into %s\n", dirs.size(), all.size(), out.string().c_str());
     return rc;
 }

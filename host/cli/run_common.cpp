@@ -218,10 +218,11 @@ std::optional<json> read_manifest(const fs::path& path, std::string& error, bool
     }
 }
 
-bool write_manifest(const char* tool, const fs::path& dir, json manifest, const std::vector<std::string>& outputs) {
+bool write_manifest(const char* tool, const fs::path& dir, json manifest, const std::vector<std::string>& outputs,
+                    json described) {
     std::string error;
-    json described = json::object();
     for (const std::string& name : outputs) {
+        if (described.contains(name)) continue;
         if (!describe_output(dir / name, described[name], error)) {
             std::cerr << tool << ": error: reading back " << error << '\n';
             return false;

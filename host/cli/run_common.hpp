@@ -39,9 +39,10 @@ std::vector<std::string> mismatched_outputs(const std::filesystem::path& dir, co
 std::optional<nlohmann::json> read_manifest(const std::filesystem::path& path, std::string& error, bool& missing);
 /// Writes `manifest` with "outputs" (the bytes and SHA-256 of each of `outputs`, files in `dir`) and
 /// "end_time" as dir/manifest.json, after the outputs, so that it vouches only for what is there:
-/// false after an error line.
+/// false after an error line. The outputs already in `described` (describe_output's entries,
+/// by name: read back by the caller, e.g. on the thread that wrote them) are not read again.
 bool write_manifest(const char* tool, const std::filesystem::path& dir, nlohmann::json manifest,
-                    const std::vector<std::string>& outputs);
+                    const std::vector<std::string>& outputs, nlohmann::json described = nlohmann::json::object());
 /// Before writing into `out`: an earlier manifest.json is checked against its outputs (a
 /// mismatch is reported; the files are written again) and removed, so that until the command
 /// has finished nothing in the folder claims to be complete.

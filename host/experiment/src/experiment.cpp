@@ -7,6 +7,7 @@
 #include "run_learners.hpp"
 #include "srl_source_hash.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -305,6 +306,40 @@ std::uint64_t agent_seed(std::uint64_t seed, DataSetId dataset, std::size_t run)
     return mix.next();
 }
 
+namespace {
+
+// round(x * reward_quantum) as std::lround rounds it (halves away from zero), for a reward in
+// [0, 1] without the call: the truncation is the floor, and x - floor(x) is exact.
+std::uint32_t quantise(double reward) noexcept {
+    const double x = reward * reward_quantum;
+    if (!(x >= 0.0 && x <= reward_quantum)) return static_cast<std::uint32_t>(std::lround(x));
+    const auto whole = static_cast<std::uint32_t>(x);
+    return whole + (x - static_cast<double>(whole) >= 0.5 ? 1U : 0U);
+}
+
+// detail::window_stats of the first n lanes' rewards into learner c's windows of their results,
+// the lanes side by side (independent sums that overlap in the CPU, where one lane's is a chain
+// of dependent additions): each lane's sums add the same values in the same order.
+void lane_windows(const std::vector<std::vector<double>>& rewards, std::size_t n, std::size_t trials,
+                  std::vector<TaskResult>& results, std::size_t c) {
+    std::array<const double*, population_lanes> r{};
+    for (std::size_t l = 0; l < n; ++l) r[l] = rewards[l].data();
+    for (std::size_t w = 0; w < window_count; ++w) {
+        const WindowBounds b = window_bounds(static_cast<Window>(w), trials);
+        const double count = static_cast<double>(b.end - b.begin);
+        std::array<double, population_lanes> sum{}, mean{}, ss{};
+        for (std::size_t t = b.begin; t < b.end; ++t)
+            for (std::size_t l = 0; l < n; ++l) sum[l] += r[l][t];
+        for (std::size_t l = 0; l < n; ++l) mean[l] = sum[l] / count;
+        for (std::size_t t = b.begin; t < b.end; ++t)
+            for (std::size_t l = 0; l < n; ++l) ss[l] += (r[l][t] - mean[l]) * (r[l][t] - mean[l]);
+        for (std::size_t l = 0; l < n; ++l)
+            results[l].learners[c].windows[w] = {mean[l], b.end - b.begin > 1 ? std::sqrt(ss[l] / (count - 1)) : 0.0};
+    }
+}
+
+}  // namespace
+
 std::optional<std::vector<TaskResult>> run_tasks(const ExperimentConfig& config, const std::vector<TaskId>& tasks,
                                                  std::string* error) {
     const ScalarEntry* scalar = find_scalar(config.scalar);
@@ -351,14 +386,13 @@ std::optional<std::vector<TaskResult>> run_tasks(const ExperimentConfig& config,
                          ": " + to_string(failed.status);
             return std::nullopt;
         }
+        lane_windows(rewards, n, config.trials, results, c);
         for (std::size_t l = 0; l < n; ++l) {
             LearnerResult& lr = results[l].learners[c];
             const std::vector<double>& r = rewards[l];
-            for (std::size_t w = 0; w < window_count; ++w)
-                lr.windows[w] = detail::window_stats(r, window_bounds(static_cast<Window>(w), r.size()));
-            lr.rewards.resize(r.size());
-            for (std::size_t t = 0; t < r.size(); ++t)
-                lr.rewards[t] = static_cast<std::uint32_t>(std::lround(r[t] * reward_quantum));
+            lr.rewards.clear();
+            lr.rewards.reserve(r.size());  // every value written once: not zero-filled first
+            for (const double x : r) lr.rewards.push_back(quantise(x));
         }
     }
     return results;

@@ -3,7 +3,12 @@
 #include <srl/host/experiment.hpp>
 
 #include <charconv>
+#include <iterator>
+#include <new>
 #include <string>
+#include <system_error>
+#include <thread>
+#include <vector>
 
 namespace srl::host {
 namespace {
@@ -51,72 +56,148 @@ bool write_runs_csv(const std::string& path, const std::vector<std::string>& lea
     return write_file_atomic(path, out, error);
 }
 
-bool write_curves_csv(const std::string& path, const std::vector<std::string>& learners,
-                      const std::vector<TaskResult>& results, std::size_t runs, std::size_t trials, std::string* error) {
+namespace {
+// The index of a data set in all_datasets(): arm major, then shape.
+std::size_t dataset_index(DataSetId d) noexcept {
+    return static_cast<std::size_t>(d.arm) * std::size(all_shapes) + static_cast<std::size_t>(d.shape);
+}
+}  // namespace
+
+CurveSums::CurveSums(std::size_t runs, std::size_t trials, std::size_t learners)
+    : runs_{runs},
+      trials_{trials},
+      learners_{learners},
+      bins_{(trials + run_curve_bin - 1) / run_curve_bin},
+      done_(dataset_count * runs, false),
+      trial_sums_(dataset_count * learners * trials, 0),
+      bin_sums_(dataset_count * learners * runs * bins_, 0) {}
+
+bool CurveSums::add(const TaskResult& task) {
+    if (task.run >= runs_ || task.learners.size() != learners_) return false;
+    for (const LearnerResult& l : task.learners)
+        if (l.rewards.size() != trials_) return false;
+    const std::size_t d = dataset_index(task.dataset);
+    if (done_[d * runs_ + task.run]) return false;
+    done_[d * runs_ + task.run] = true;
+    ++added_;
+    for (std::size_t l = 0; l < learners_; ++l) {
+        const std::uint32_t* r = task.learners[l].rewards.data();
+        std::uint64_t* sum = &trial_sums_[(d * learners_ + l) * trials_];
+        for (std::size_t t = 0; t < trials_; ++t) sum[t] += r[t];
+        std::uint64_t* bin = &bin_sums_[((d * learners_ + l) * runs_ + task.run) * bins_];
+        for (std::size_t b = 0; b < bins_; ++b) {
+            const std::size_t from = b * run_curve_bin;
+            const std::size_t to = from + run_curve_bin < trials_ ? from + run_curve_bin : trials_;
+            std::uint64_t s = 0;
+            for (std::size_t t = from; t < to; ++t) s += r[t];
+            bin[b] = s;
+        }
+    }
+    return true;
+}
+
+bool write_curves_csv(const std::string& path, const std::vector<std::string>& learners, const CurveSums& sums,
+                      std::string* error) {
     const std::size_t learner_count = learners.size();
+    const std::size_t trials = sums.trials();
+    if (!sums.complete() || sums.learners() != learner_count) {
+        if (error) *error = "internal: incomplete grid for curves";
+        return false;
+    }
     std::string out = "arm,shape,trial";
     for (const std::string& l : learners) out += "," + l;
     for (const std::string& l : learners) out += "," + l + "_ma100";
     out += "\n";
     out.reserve(out.size() + dataset_count * trials * (20 + learner_count * 22));
-    for (const DataSetId d : all_datasets()) {
-        const auto tasks = of_dataset(results, d);
-        if (tasks.size() != runs) {
-            if (error) *error = "internal: incomplete grid for curves";
-            return false;
-        }
+    // one data set's rows
+    const auto datasets = all_datasets();
+    const auto block = [&](std::size_t d, std::string& text) {
+        std::vector<double> mean(trials * learner_count);  // trial major: a trial's learners side by side
+        std::vector<double> ma(learner_count);
         // mean over runs per trial, from exact integer sums
-        std::vector<double> mean(learner_count * trials);
         for (std::size_t l = 0; l < learner_count; ++l)
-            for (std::size_t t = 0; t < trials; ++t) {
-                std::uint64_t sum = 0;
-                for (const TaskResult* task : tasks) sum += task->learners[l].rewards[t];
-                mean[l * trials + t] = static_cast<double>(sum) / reward_quantum / static_cast<double>(runs);
-            }
-        const std::string prefix = std::string(to_string(d.arm)) + "," + std::string(to_string(d.shape)) + ",";
+            for (std::size_t t = 0; t < trials; ++t)
+                mean[t * learner_count + l] =
+                    static_cast<double>(sums.trial_sum(d, l, t)) / reward_quantum / static_cast<double>(sums.runs());
+        const std::string prefix =
+            std::string(to_string(datasets[d].arm)) + "," + std::string(to_string(datasets[d].shape)) + ",";
         for (std::size_t t = 0; t < trials; ++t) {
-            out += prefix + std::to_string(t);
-            for (std::size_t l = 0; l < learner_count; ++l) append_fixed8(out, mean[l * trials + t]);
-            for (std::size_t l = 0; l < learner_count; ++l) {
-                // trailing 100-trial moving average, summed afresh so no rounding drifts in
-                double s = 0;
-                const std::size_t from = t >= 99 ? t - 99 : 0;
-                for (std::size_t u = from; u <= t; ++u) s += mean[l * trials + u];
-                append_fixed8(out, s / static_cast<double>(t - from + 1));
+            text += prefix + std::to_string(t);
+            for (std::size_t l = 0; l < learner_count; ++l) append_fixed8(text, mean[t * learner_count + l]);
+            // trailing 100-trial moving average, summed afresh so no rounding drifts in: each
+            // learner's sum adds the same values in the same order, the learners side by side
+            const std::size_t from = t >= 99 ? t - 99 : 0;
+            for (double& s : ma) s = 0;
+            for (std::size_t u = from; u <= t; ++u) {
+                const double* m = &mean[u * learner_count];
+                for (std::size_t l = 0; l < learner_count; ++l) ma[l] += m[l];
             }
-            out += "\n";
+            for (std::size_t l = 0; l < learner_count; ++l)
+                append_fixed8(text, ma[l] / static_cast<double>(t - from + 1));
+            text += "\n";
         }
+    };
+    // the second half of the data sets formatted on a thread of its own (on this one if none starts)
+    const std::size_t half = dataset_count / 2;
+    const std::size_t row_bytes = 20 + learner_count * 22;
+    std::string second;
+    bool second_memory = false;
+    const auto format_second = [&] {
+        try {
+            second.reserve((dataset_count - half) * trials * row_bytes);
+            for (std::size_t d = half; d < dataset_count; ++d) block(d, second);
+        } catch (const std::bad_alloc&) {
+            second_memory = true;
+        }
+    };
+    std::thread helper;
+    try {
+        helper = std::thread(format_second);
+    } catch (const std::system_error&) {
     }
+    try {
+        for (std::size_t d = 0; d < half; ++d) block(d, out);
+    } catch (...) {
+        if (helper.joinable()) helper.join();
+        throw;
+    }
+    if (helper.joinable()) {
+        helper.join();
+    } else {
+        format_second();
+    }
+    if (second_memory) throw std::bad_alloc();
+    out += second;
     return write_file_atomic(path, out, error);
 }
 
-bool write_run_curves_csv(const std::string& path, const std::vector<std::string>& learners,
-                          const std::vector<TaskResult>& results, std::size_t runs, std::size_t trials,
+bool write_run_curves_csv(const std::string& path, const std::vector<std::string>& learners, const CurveSums& sums,
                           std::string* error) {
     const std::size_t learner_count = learners.size();
-    const std::size_t bins = (trials + run_curve_bin - 1) / run_curve_bin;
+    const std::size_t trials = sums.trials();
+    const std::size_t runs = sums.runs();
+    const std::size_t bins = sums.bins();
+    if (!sums.complete() || sums.learners() != learner_count) {
+        if (error) *error = "internal: incomplete grid for run curves";
+        return false;
+    }
     std::string out = "arm,shape,learner,run";
     for (std::size_t b = 0; b < bins; ++b) out += ",t" + std::to_string(b * run_curve_bin);
     out += "\n";
     out.reserve(out.size() + dataset_count * learner_count * runs * (bins * 11 + 24));
-    for (const DataSetId d : all_datasets()) {
-        const auto tasks = of_dataset(results, d);
-        if (tasks.size() != runs) {
-            if (error) *error = "internal: incomplete grid for run curves";
-            return false;
-        }
-        const std::string prefix = std::string(to_string(d.arm)) + "," + std::string(to_string(d.shape)) + ",";
+    const auto datasets = all_datasets();
+    for (std::size_t d = 0; d < dataset_count; ++d) {
+        const std::string prefix =
+            std::string(to_string(datasets[d].arm)) + "," + std::string(to_string(datasets[d].shape)) + ",";
         for (std::size_t l = 0; l < learner_count; ++l) {
-            for (const TaskResult* task : tasks) {
-                out += prefix + learners[l] + "," + std::to_string(task->run);
-                const std::vector<std::uint32_t>& r = task->learners[l].rewards;
+            for (std::size_t r = 0; r < runs; ++r) {
+                out += prefix + learners[l] + "," + std::to_string(r);
                 for (std::size_t b = 0; b < bins; ++b) {
-                    // exact integer sum over the bin, as for curves.csv
+                    // the bin's exact integer sum, as for curves.csv
                     const std::size_t from = b * run_curve_bin;
                     const std::size_t to = from + run_curve_bin < trials ? from + run_curve_bin : trials;
-                    std::uint64_t sum = 0;
-                    for (std::size_t t = from; t < to; ++t) sum += r[t];
-                    append_fixed8(out, static_cast<double>(sum) / reward_quantum / static_cast<double>(to - from));
+                    append_fixed8(out, static_cast<double>(sums.bin_sum(d, l, r, b)) / reward_quantum /
+                                           static_cast<double>(to - from));
                 }
                 out += "\n";
             }

@@ -234,18 +234,55 @@ struct PartRead {
 PartRead read_part(const std::string& path, std::uint64_t hash, std::size_t trials,
                    std::size_t learners = learner_count);
 
-// ---- the outputs of a complete grid (results sorted in grid order); Table 1, the statistics
-// and the figures are computed from them by host/experiment/report.py
-// (learner columns and rows named by `learners`, the labels of the results' learners, in their order)
+// ---- the outputs of a complete grid; Table 1, the statistics and the figures are computed
+// from them by host/experiment/report.py (learner columns and rows named by `learners`, the
+// labels of the results' learners, in their order)
+/// runs.csv: every task's windows (results sorted in grid order; their rewards are not read).
 bool write_runs_csv(const std::string& path, const std::vector<std::string>& learners,
                     const std::vector<TaskResult>& results, std::string* error);
-bool write_curves_csv(const std::string& path, const std::vector<std::string>& learners,
-                      const std::vector<TaskResult>& results, std::size_t runs, std::size_t trials, std::string* error);
+
 /// run_curves.csv: per data set, learner and run, the run's mean reward in consecutive bins of
 /// run_curve_bin trials (the last bin holds the remainder); the input of the randomized ANOVA.
 inline constexpr std::size_t run_curve_bin = 100;
-bool write_run_curves_csv(const std::string& path, const std::vector<std::string>& learners,
-                          const std::vector<TaskResult>& results, std::size_t runs, std::size_t trials,
+
+/// What curves.csv and run_curves.csv are made of, added task by task as the tasks complete, so
+/// that no task's rewards need be kept: per data set, learner and trial the sum of the quantised
+/// rewards over the runs, and per data set, learner, run and bin of run_curve_bin trials the
+/// run's sum. Integer sums: the same whatever the order the tasks are added in.
+class CurveSums {
+public:
+    CurveSums(std::size_t runs, std::size_t trials, std::size_t learners);
+    /// Adds a task's rewards (each learner's `trials` of them); false, adding nothing, for a
+    /// task already added, of a run out of range, or of other trial or learner counts.
+    bool add(const TaskResult& task);
+    /// Every run of every data set added.
+    bool complete() const noexcept { return added_ == dataset_count * runs_; }
+    std::size_t runs() const noexcept { return runs_; }
+    std::size_t trials() const noexcept { return trials_; }
+    std::size_t learners() const noexcept { return learners_; }
+    /// Data set d (index into all_datasets()), learner l: the sum over runs of trial t's reward.
+    std::uint64_t trial_sum(std::size_t d, std::size_t l, std::size_t t) const noexcept {
+        return trial_sums_[(d * learners_ + l) * trials_ + t];
+    }
+    /// Run r's sum over bin b (trials [b * run_curve_bin, (b + 1) * run_curve_bin) and the rest).
+    std::uint64_t bin_sum(std::size_t d, std::size_t l, std::size_t r, std::size_t b) const noexcept {
+        return bin_sums_[((d * learners_ + l) * runs_ + r) * bins_ + b];
+    }
+    std::size_t bins() const noexcept { return bins_; }
+
+private:
+    std::size_t runs_, trials_, learners_, bins_;
+    std::size_t added_ = 0;
+    std::vector<bool> done_;                 // per data set and run
+    std::vector<std::uint64_t> trial_sums_;  // data set, learner, trial
+    std::vector<std::uint64_t> bin_sums_;    // data set, learner, run, bin
+};
+
+/// curves.csv: per data set and trial, each learner's mean reward over the runs and its
+/// trailing 100-trial moving average. Fails unless `sums` is complete.
+bool write_curves_csv(const std::string& path, const std::vector<std::string>& learners, const CurveSums& sums,
+                      std::string* error);
+bool write_run_curves_csv(const std::string& path, const std::vector<std::string>& learners, const CurveSums& sums,
                           std::string* error);
 
 }  // namespace srl::host
