@@ -8,6 +8,7 @@
 #include <string>
 #include <system_error>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace srl::host {
@@ -67,15 +68,19 @@ CurveSums::CurveSums(std::size_t runs, std::size_t trials, std::size_t learners)
     : runs_{runs},
       trials_{trials},
       learners_{learners},
-      bins_{(trials + run_curve_bin - 1) / run_curve_bin},
-      done_(dataset_count * runs, false),
-      trial_sums_(dataset_count * learners * trials, 0),
-      bin_sums_(dataset_count * learners * runs * bins_, 0) {}
+      bins_{(trials + run_curve_bin - 1) / run_curve_bin} {}
 
 bool CurveSums::add(const TaskResult& task) {
     if (task.run >= runs_ || task.learners.size() != learners_) return false;
     for (const LearnerResult& l : task.learners)
         if (l.rewards.size() != trials_) return false;
+    if (done_.empty()) {  // at the first task: a grid too large for memory fails at its first run
+        std::vector<std::uint64_t> trial_sums(dataset_count * learners_ * trials_, 0);
+        std::vector<std::uint64_t> bin_sums(dataset_count * learners_ * runs_ * bins_, 0);
+        trial_sums_ = std::move(trial_sums);  // all three or none (an exception)
+        bin_sums_ = std::move(bin_sums);
+        done_.assign(dataset_count * runs_, false);
+    }
     const std::size_t d = dataset_index(task.dataset);
     if (done_[d * runs_ + task.run]) return false;
     done_[d * runs_ + task.run] = true;

@@ -273,7 +273,7 @@ public:
 private:
     std::size_t runs_, trials_, learners_, bins_;
     std::size_t added_ = 0;
-    std::vector<bool> done_;                 // per data set and run
+    std::vector<bool> done_;                 // per data set and run; these three allocated by the first add
     std::vector<std::uint64_t> trial_sums_;  // data set, learner, trial
     std::vector<std::uint64_t> bin_sums_;    // data set, learner, run, bin
 };
