@@ -66,6 +66,11 @@ PartBytes read_part_bytes(const std::string& path, std::string_view magic, std::
 namespace {
 
 constexpr std::string_view magic = "SRLPART1";
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+constexpr bool little_endian = true;  // a u32 in memory is its little-endian bytes
+#else
+constexpr bool little_endian = false;
+#endif
 using detail::put;
 using detail::put_f64;
 using detail::Reader;
@@ -101,7 +106,12 @@ std::string encode_part(std::uint64_t hash, const TaskResult& r) {
     // replication's time outside the learners)
     std::size_t at = b.size();
     b.resize(at + r.learners.size() * trials * 4);
-    for (const LearnerResult& l : r.learners)
+    for (const LearnerResult& l : r.learners) {
+        if (little_endian && l.rewards.size() == trials) {  // the bytes as they are in memory
+            std::memcpy(&b[at], l.rewards.data(), trials * 4);
+            at += trials * 4;
+            continue;
+        }
         for (std::size_t t = 0; t < trials; ++t, at += 4) {
             const std::uint32_t v = t < l.rewards.size() ? l.rewards[t] : 0U;
             b[at] = static_cast<char>(v & 0xFFU);
@@ -109,6 +119,7 @@ std::string encode_part(std::uint64_t hash, const TaskResult& r) {
             b[at + 2] = static_cast<char>((v >> 16) & 0xFFU);
             b[at + 3] = static_cast<char>(v >> 24);
         }
+    }
     detail::seal(b);
     return b;
 }
