@@ -4,9 +4,17 @@
 #include <cmath>
 
 namespace srl::host {
+namespace {
+
+// cos t and sin t; for t = 0 (the Stanford 3x3 and 6x3 sets' wrist joints) without the library's
+// call, the same numbers: cos(+-0) = 1, sin(+-0) = +-0.
+double cos_of(double t) noexcept { return t == 0.0 ? 1.0 : std::cos(t); }
+double sin_of(double t) noexcept { return t == 0.0 ? t : std::sin(t); }
+
+}  // namespace
 
 Eigen::Matrix4d tp(double t, double d) {
-    const double c = std::cos(t), s = std::sin(t);
+    const double c = cos_of(t), s = sin_of(t);
     Eigen::Matrix4d m;
     m << c, 0, s, 0,
          s, 0, -c, 0,
@@ -16,7 +24,7 @@ Eigen::Matrix4d tp(double t, double d) {
 }
 
 Eigen::Matrix4d tn(double t, double d) {
-    const double c = std::cos(t), s = std::sin(t);
+    const double c = cos_of(t), s = sin_of(t);
     Eigen::Matrix4d m;
     m << c, 0, -s, 0,
          s, 0, c, 0,
@@ -26,7 +34,7 @@ Eigen::Matrix4d tn(double t, double d) {
 }
 
 Eigen::Matrix4d rz(double t, double a) {
-    const double c = std::cos(t), s = std::sin(t);
+    const double c = cos_of(t), s = sin_of(t);
     Eigen::Matrix4d m;
     m << c, -s, 0, a * c,
          s, c, 0, a * s,
