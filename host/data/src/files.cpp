@@ -14,11 +14,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <cpuid.h>
-#include <immintrin.h>
-#endif
-
 namespace srl::host {
 namespace {
 
@@ -223,63 +218,6 @@ void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
     h[7] += hh;
 }
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define SRL_SHA_NI 1
-// The same compression on the SHA extensions (SHA-NI: two rounds an instruction), for the CPUs
-// that have them; the state is kept as the instructions want it, ABEF and CDGH.
-__attribute__((target("sha,ssse3,sse4.1"))) void compress_sha_ni(std::array<std::uint32_t, 8>& h,
-                                                                  const unsigned char* p, std::size_t blocks) {
-    const __m128i swap = _mm_set_epi64x(0x0c0d0e0f08090a0bLL, 0x0405060700010203LL);  // big-endian words
-    __m128i t = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&h[0]));           // a b c d
-    __m128i cdgh = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&h[4]));        // e f g h
-    t = _mm_shuffle_epi32(t, 0xB1);
-    cdgh = _mm_shuffle_epi32(cdgh, 0x1B);
-    __m128i abef = _mm_alignr_epi8(t, cdgh, 8);
-    cdgh = _mm_blend_epi16(cdgh, t, 0xF0);
-    for (; blocks > 0; --blocks, p += 64) {
-        const __m128i abef_in = abef, cdgh_in = cdgh;
-        __m128i w[4];
-        for (int i = 0; i < 4; ++i)
-            w[i] = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * i)), swap);
-        // 16 groups of 4 rounds; w[i % 4] holds the schedule's words 4i..4i+3 when group i runs
-#pragma GCC unroll 16
-        for (int i = 0; i < 16; ++i) {
-            __m128i m = _mm_add_epi32(w[i & 3], _mm_loadu_si128(reinterpret_cast<const __m128i*>(&k256[4 * i])));
-            cdgh = _mm_sha256rnds2_epu32(cdgh, abef, m);
-            if (i >= 3 && i <= 14) {
-                __m128i& next = w[(i + 1) & 3];
-                next = _mm_add_epi32(next, _mm_alignr_epi8(w[i & 3], w[(i + 3) & 3], 4));
-                next = _mm_sha256msg2_epu32(next, w[i & 3]);
-            }
-            m = _mm_shuffle_epi32(m, 0x0E);
-            abef = _mm_sha256rnds2_epu32(abef, cdgh, m);
-            if (i >= 1 && i <= 12) w[(i + 3) & 3] = _mm_sha256msg1_epu32(w[(i + 3) & 3], w[i & 3]);
-        }
-        abef = _mm_add_epi32(abef, abef_in);
-        cdgh = _mm_add_epi32(cdgh, cdgh_in);
-    }
-    t = _mm_shuffle_epi32(abef, 0x1B);
-    cdgh = _mm_shuffle_epi32(cdgh, 0xB1);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(&h[0]), _mm_blend_epi16(t, cdgh, 0xF0));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(&h[4]), _mm_alignr_epi8(cdgh, t, 8));
-}
-
-bool has_sha_ni() noexcept {
-    unsigned a = 0, b = 0, c = 0, d = 0;
-    if (__get_cpuid(1, &a, &b, &c, &d) == 0 || (c & bit_SSSE3) == 0 || (c & bit_SSE4_1) == 0) return false;
-    return __get_cpuid_count(7, 0, &a, &b, &c, &d) != 0 && (b & bit_SHA) != 0;
-}
-#endif
-
-// `blocks` blocks of 64 bytes from p.
-void compress_blocks(std::array<std::uint32_t, 8>& h, const unsigned char* p, std::size_t blocks) {
-#if defined(SRL_SHA_NI)
-    static const bool sha_ni = has_sha_ni();
-    if (sha_ni) return compress_sha_ni(h, p, blocks);
-#endif
-    for (; blocks > 0; --blocks, p += 64) compress(h, p);
-}
-
 }  // namespace
 
 Sha256::Sha256() noexcept
@@ -297,12 +235,10 @@ void Sha256::update(std::string_view data) noexcept {
         p += take;
         n -= take;
         if (used_ < 64) return;
-        compress_blocks(h_, block_.data(), 1);
+        compress(h_, block_.data());
         used_ = 0;
     }
-    compress_blocks(h_, p, n / 64);
-    p += n / 64 * 64;
-    n %= 64;
+    for (; n >= 64; p += 64, n -= 64) compress(h_, p);
     if (n != 0) std::memcpy(block_.data(), p, n);
     used_ = n;
 }
@@ -313,12 +249,12 @@ std::string Sha256::hex() {
     block_[used_++] = 0x80;
     if (used_ > 56) {
         std::memset(block_.data() + used_, 0, 64 - used_);
-        compress_blocks(h_, block_.data(), 1);
+        compress(h_, block_.data());
         used_ = 0;
     }
     std::memset(block_.data() + used_, 0, 56 - used_);
     for (unsigned b = 0; b < 8; ++b) block_[63 - b] = static_cast<unsigned char>(bits >> (8 * b));
-    compress_blocks(h_, block_.data(), 1);
+    compress(h_, block_.data());
     static constexpr char digits[] = "0123456789abcdef";
     std::string out;
     out.reserve(64);
