@@ -43,12 +43,9 @@ bool run_learner(const Dataset* const* data, const std::uint64_t* seeds, const S
                  std::vector<double>* rewards, PrecisionLearner* const* out, LaneFailure& failed) {
     constexpr std::size_t Lanes = population_lanes;
     using P = Population<AgentType, Lanes>;
-    std::array<std::uint64_t, Lanes> lane_seeds{};
-    std::array<const Dataset*, Lanes> lane_data{};
-    for (std::size_t k = 0; k < Lanes; ++k) {
-        lane_seeds[k] = seeds[k < n ? k : 0];
-        lane_data[k] = data[k < n ? k : 0];
-    }
+    const detail::BatchLanes<Lanes> batch(data, seeds, n);
+    const auto& lane_seeds = batch.seeds;
+    const auto& lane_data = batch.data;
     const auto pop = std::make_unique<P>(Params<double>{}, lane_seeds);  // tens of KiB: not on the stack
     for (std::size_t k = 0; k < n; ++k) {
         if (pop->status(k) != Status::ok) {

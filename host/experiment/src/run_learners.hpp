@@ -62,6 +62,19 @@ inline WindowStats window_stats(const std::vector<double>& r, WindowBounds b) {
     return {mean, b.end - b.begin > 1 ? std::sqrt(ss / (n - 1)) : 0.0};
 }
 
+/// The data sets and agent seeds of a batch's n runs in Lanes lanes: the lanes from n up repeat
+/// lane 0 (a full Population whose extra lanes' results are dropped).
+template <std::size_t Lanes> struct BatchLanes {
+    std::array<std::uint64_t, Lanes> seeds{};
+    std::array<const Dataset*, Lanes> data{};
+    BatchLanes(const Dataset* const* d, const std::uint64_t* s, std::size_t n) noexcept {
+        for (std::size_t l = 0; l < Lanes; ++l) {
+            seeds[l] = s[l < n ? l : 0];
+            data[l] = d[l < n ? l : 0];
+        }
+    }
+};
+
 /// Lanes runs of one learner in lockstep (srl::Population, each lane bit for bit the Agent of
 /// its seed): lane l < n runs over *data[l] with the agents' seed seeds[l] (a hybrid switching
 /// at `switch_at`), rewards[l][t] receiving trial t's reward; the lanes from n up repeat lane 0
@@ -72,12 +85,9 @@ bool run_population(const Dataset* const* data, const std::uint64_t* seeds, std:
     using T = typename AgentType::scalar_type;
     using tr = scalar_traits<T>;
     using P = Population<AgentType, Lanes>;
-    std::array<std::uint64_t, Lanes> lane_seeds{};
-    std::array<const Dataset*, Lanes> lane_data{};
-    for (std::size_t l = 0; l < Lanes; ++l) {
-        lane_seeds[l] = seeds[l < n ? l : 0];
-        lane_data[l] = data[l < n ? l : 0];
-    }
+    const BatchLanes<Lanes> batch(data, seeds, n);
+    const auto& lane_seeds = batch.seeds;
+    const auto& lane_data = batch.data;
     std::unique_ptr<P> pop;  // tens of KiB: on the heap, not on a worker's stack
     if constexpr (AgentType::hybrid) {
         pop = std::make_unique<P>(Params<T>{}, lane_seeds, switch_at);
