@@ -14,6 +14,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -122,4 +125,97 @@ TEST_CASE("batches: by shape, both arms, at most population_lanes each, in the o
     CHECK(b[0].front() == 0);
     CHECK(b[1].front() == 19);  // 0..19 less 3, 10, 17 is 17 tasks: the 17th, 19, opens the second batch
     CHECK(b[1][1] == 60);       // then Stanford's 3x3 (the same network)
+}
+
+namespace {
+
+/// A task of data set d and run r whose learner l has reward(d, r, l, t) in trial t, in units of
+/// 10^5 quanta: numbers whose sums are easy to write out.
+constexpr std::uint64_t unit = 100000;
+std::uint64_t units_of(std::size_t d, std::size_t r, std::size_t l, std::size_t t) { return 1000 * d + 100 * r + 10 * l + t % 7; }
+std::uint32_t reward_of(std::size_t d, std::size_t r, std::size_t l, std::size_t t) {
+    return static_cast<std::uint32_t>(unit * units_of(d, r, l, t));
+}
+TaskResult task_of(std::size_t d, std::size_t r, std::size_t learners, std::size_t trials) {
+    TaskResult task;
+    task.dataset = all_datasets()[d];
+    task.run = r;
+    task.learners.resize(learners);
+    for (std::size_t l = 0; l < learners; ++l)
+        for (std::size_t t = 0; t < trials; ++t) task.learners[l].rewards.push_back(reward_of(d, r, l, t));
+    return task;
+}
+
+}  // namespace
+
+TEST_CASE("CurveSums: exact sums per data set, learner and trial, and per run and bin", "[experiment]") {
+    constexpr std::size_t runs = 3, trials = 250, learners = 2;  // bins of 100, 100 and 50 trials
+    CurveSums sums(runs, trials, learners);
+    CHECK(sums.bins() == 3);
+    // refused, adding nothing: a run out of range, other learner or trial counts
+    CHECK_FALSE(sums.add(task_of(0, runs, learners, trials)));
+    CHECK_FALSE(sums.add(task_of(0, 0, learners + 1, trials)));
+    CHECK_FALSE(sums.add(task_of(0, 0, learners, trials - 1)));
+    for (std::size_t d = 0; d < dataset_count; ++d)
+        for (std::size_t r = runs; r-- > 0;) {  // any order
+            CHECK_FALSE(sums.complete());
+            REQUIRE(sums.add(task_of(d, r, learners, trials)));
+        }
+    CHECK(sums.complete());
+    CHECK_FALSE(sums.add(task_of(2, 1, learners, trials)));  // a run already added
+    for (std::size_t d = 0; d < dataset_count; ++d)
+        for (std::size_t l = 0; l < learners; ++l) {
+            for (std::size_t t = 0; t < trials; ++t) {
+                // sum over r = 0, 1, 2 of 1000 d + 100 r + 10 l + t mod 7
+                const std::uint64_t expected = 3 * (1000 * d + 10 * l + t % 7) + 100 * (0 + 1 + 2);
+                CHECK(sums.trial_sum(d, l, t) == unit * expected);
+            }
+            for (std::size_t r = 0; r < runs; ++r) {
+                const std::uint64_t base = 1000 * d + 100 * r + 10 * l;
+                // t mod 7 over 0..99: 14 full cycles (21 each) and 0, 1 -> 294 + 1; over 100..199 (start
+                // 100 mod 7 = 2): 14 cycles and 2, 3 -> 299; over 200..249 (start 4): 7 cycles and 4 -> 151
+                CHECK(sums.bin_sum(d, l, r, 0) == unit * (100 * base + 295));
+                CHECK(sums.bin_sum(d, l, r, 1) == unit * (100 * base + 299));
+                CHECK(sums.bin_sum(d, l, r, 2) == unit * (50 * base + 151));
+            }
+        }
+    // curves.csv from the sums: each learner's mean over the runs and its trailing 100-trial
+    // moving average, against the same computed here from the rewards' formula
+    const std::string path = "test_experiment_batch_curves.csv";
+    std::string error;
+    REQUIRE(write_curves_csv(path, {"a", "b"}, sums, &error));
+    std::ifstream in(path);
+    std::string line;
+    REQUIRE(std::getline(in, line));
+    CHECK(line == "arm,shape,trial,a,b,a_ma100,b_ma100");
+    auto mean_of = [&](std::size_t d, std::size_t l, std::size_t t) {
+        double sum = 0;
+        for (std::size_t r = 0; r < runs; ++r) sum += static_cast<double>(reward_of(d, r, l, t));
+        return sum / reward_quantum / static_cast<double>(runs);
+    };
+    std::size_t rows = 0;
+    for (std::size_t d = 0; d < dataset_count; ++d)
+        for (std::size_t t = 0; t < trials; ++t) {
+            REQUIRE(std::getline(in, line));
+            ++rows;
+            std::vector<std::string> f;
+            std::stringstream cells(line);
+            for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+            REQUIRE(f.size() == 7);
+            CHECK(f[0] == to_string(all_datasets()[d].arm));
+            CHECK(f[1] == to_string(all_datasets()[d].shape));
+            CHECK(f[2] == std::to_string(t));
+            for (std::size_t l = 0; l < learners; ++l) {
+                double ma = 0;
+                const std::size_t from = t >= 99 ? t - 99 : 0;
+                for (std::size_t u = from; u <= t; ++u) ma += mean_of(d, l, u);
+                ma /= static_cast<double>(t - from + 1);
+                CHECK(std::fabs(std::stod(f[3 + l]) - mean_of(d, l, t)) <= 5.1e-9);  // 8 decimals
+                CHECK(std::fabs(std::stod(f[5 + l]) - ma) <= 5.1e-9);
+            }
+        }
+    CHECK(rows == dataset_count * trials);
+    CHECK_FALSE(std::getline(in, line));
+    in.close();
+    std::remove(path.c_str());
 }
