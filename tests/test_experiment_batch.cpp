@@ -4,7 +4,7 @@
 // a batch of 16 runs of both arms of one shape, every learner's per-trial rewards (quantised as
 // the part files keep them) and window statistics are the Agent's exactly, in double and in
 // q4_12; a batch of one run (run_task) too. And host::batches: its grouping by shape, derived
-// by hand.
+// by hand; host::CurveSums and the curves.csv written from it, against sums written out by hand.
 #include <srl/host/dataset.hpp>
 #include <srl/host/experiment.hpp>
 #include <srl/learners.hpp>
