@@ -356,15 +356,7 @@ std::optional<std::vector<TaskResult>> run_tasks(const ExperimentConfig& config,
         return std::nullopt;
     }
     const std::size_t n = tasks.size();
-    std::vector<Dataset> data;
-    std::vector<const Dataset*> lanes;
-    std::vector<std::uint64_t> seeds;
-    data.reserve(n);
-    for (const TaskId& t : tasks) {
-        data.push_back(generate(t.dataset.arm, t.dataset.shape, config.trials, config.seed, t.run));
-        seeds.push_back(agent_seed(config.seed, t.dataset, t.run));
-    }
-    for (const Dataset& d : data) lanes.push_back(&d);
+    const detail::BatchData batch(tasks, config.trials, config.seed);
     std::vector<TaskResult> results(n);
     for (std::size_t l = 0; l < n; ++l) {
         results[l].dataset = tasks[l].dataset;
@@ -380,7 +372,7 @@ std::optional<std::vector<TaskResult>> run_tasks(const ExperimentConfig& config,
             return std::nullopt;
         }
         LaneError failed;
-        if (!run_learner(lanes.data(), seeds.data(), n, choice.switch_at, rewards.data(), &failed)) {
+        if (!run_learner(batch.lanes.data(), batch.seeds.data(), n, choice.switch_at, rewards.data(), &failed)) {
             if (error)
                 *error = task_name(tasks[failed.lane]) + ": " + choice.label + ", trial " + std::to_string(failed.trial) +
                          ": " + to_string(failed.status);

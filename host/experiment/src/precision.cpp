@@ -44,9 +44,7 @@ bool run_learner(const Dataset* const* data, const std::uint64_t* seeds, const S
     constexpr std::size_t Lanes = population_lanes;
     using P = Population<AgentType, Lanes>;
     const detail::BatchLanes<Lanes> batch(data, seeds, n);
-    const auto& lane_seeds = batch.seeds;
-    const auto& lane_data = batch.data;
-    const auto pop = std::make_unique<P>(Params<double>{}, lane_seeds);  // tens of KiB: not on the stack
+    const auto pop = std::make_unique<P>(Params<double>{}, batch.seeds);  // tens of KiB: not on the stack
     for (std::size_t k = 0; k < n; ++k) {
         if (pop->status(k) != Status::ok) {
             failed = {k, std::string("construction: ") + to_string(pop->status(k))};
@@ -73,17 +71,12 @@ bool run_learner(const Dataset* const* data, const std::uint64_t* seeds, const S
         return true;
     };
     if (!store(0)) return false;
-    const std::size_t rows = lane_data[0]->rows();
+    const std::size_t rows = batch.data[0]->rows();
     std::array<typename AgentType::state_type, Lanes> states{};
     std::array<typename AgentType::action_type, Lanes> targets{};
     std::array<double, Lanes> r{};
     for (std::size_t t = 0; t < rows; ++t) {
-        for (std::size_t k = 0; k < Lanes; ++k) {
-            const double* in = lane_data[k]->input_row(t);
-            const double* tg = lane_data[k]->target_row(t);
-            for (std::size_t i = 0; i < AgentType::inputs; ++i) states[k][i] = in[i];
-            for (std::size_t j = 0; j < AgentType::outputs; ++j) targets[k][j] = tg[j];
-        }
+        batch.template load_row<double>(t, states, targets);
         const auto& actions = pop->act(states);
         for (std::size_t k = 0; k < n; ++k) {
             if (pop->status(k) != Status::ok) {
@@ -200,28 +193,24 @@ std::optional<std::vector<PrecisionResult>> run_precision_tasks(const PrecisionC
         return std::nullopt;
     }
     const std::size_t n = tasks.size();
-    std::vector<Dataset> data;
-    std::vector<const Dataset*> lanes;
-    std::vector<std::uint64_t> seeds;
-    data.reserve(n);
+    std::vector<TaskId> runs;
     std::vector<PrecisionResult> results(n);
     for (std::size_t k = 0; k < n; ++k) {
         const PrecisionTask& t = tasks[k];
-        data.push_back(generate(t.dataset.arm, t.dataset.shape, config.trials, config.seed, t.run));
-        seeds.push_back(agent_seed(config.seed, t.dataset, t.run));
+        runs.push_back({t.dataset, t.run});
         results[k].dataset = t.dataset;
         results[k].run = t.run;
         results[k].bits = t.bits;
         results[k].trials = config.trials;
     }
-    for (const Dataset& d : data) lanes.push_back(&d);
+    const detail::BatchData batch(runs, config.trials, config.seed);
     std::string why;
     std::size_t failed = 0;
     bool ok = false;
     switch (tasks[0].dataset.shape) {
 #define SRL_SHAPE(in, hidden, outputs)                                                                   \
     case Shape::s##in##x##outputs:                                                                       \
-        ok = run_shape<in, hidden, outputs>(lanes.data(), seeds.data(), splits.data(), n, results, &why, failed); \
+        ok = run_shape<in, hidden, outputs>(batch.lanes.data(), batch.seeds.data(), splits.data(), n, results, &why, failed); \
         break;
 #include <srl/host/datasets.def>
     }

@@ -62,6 +62,22 @@ inline WindowStats window_stats(const std::vector<double>& r, WindowBounds b) {
     return {mean, b.end - b.begin > 1 ? std::sqrt(ss / (n - 1)) : 0.0};
 }
 
+/// A batch's runs (one network shape): each run's generated data set and its agents' seed, as one
+/// Agent per run has them, and the data sets' addresses for the runners below.
+struct BatchData {
+    std::vector<Dataset> data;
+    std::vector<const Dataset*> lanes;
+    std::vector<std::uint64_t> seeds;
+    BatchData(const std::vector<TaskId>& runs, std::size_t trials, std::uint64_t seed) {
+        data.reserve(runs.size());
+        for (const TaskId& t : runs) {
+            data.push_back(generate(t.dataset.arm, t.dataset.shape, trials, seed, t.run));
+            seeds.push_back(agent_seed(seed, t.dataset, t.run));
+        }
+        for (const Dataset& d : data) lanes.push_back(&d);
+    }
+};
+
 /// The data sets and agent seeds of a batch's n runs in Lanes lanes: the lanes from n up repeat
 /// lane 0 (a full Population whose extra lanes' results are dropped).
 template <std::size_t Lanes> struct BatchLanes {
@@ -71,6 +87,15 @@ template <std::size_t Lanes> struct BatchLanes {
         for (std::size_t l = 0; l < Lanes; ++l) {
             seeds[l] = s[l < n ? l : 0];
             data[l] = d[l < n ? l : 0];
+        }
+    }
+    /// Row t of every lane's data set as the Population's states and targets in T.
+    template <class T, class States, class Targets> void load_row(std::size_t t, States& states, Targets& targets) const noexcept {
+        for (std::size_t l = 0; l < Lanes; ++l) {
+            const double* in = data[l]->input_row(t);
+            const double* tg = data[l]->target_row(t);
+            for (std::size_t i = 0; i < states[l].size(); ++i) states[l][i] = to_scalar<T>(in[i]);
+            for (std::size_t j = 0; j < targets[l].size(); ++j) targets[l][j] = to_scalar<T>(tg[j]);
         }
     }
 };
@@ -87,7 +112,6 @@ bool run_population(const Dataset* const* data, const std::uint64_t* seeds, std:
     using P = Population<AgentType, Lanes>;
     const BatchLanes<Lanes> batch(data, seeds, n);
     const auto& lane_seeds = batch.seeds;
-    const auto& lane_data = batch.data;
     std::unique_ptr<P> pop;  // tens of KiB: on the heap, not on a worker's stack
     if constexpr (AgentType::hybrid) {
         pop = std::make_unique<P>(Params<T>{}, lane_seeds, switch_at);
@@ -95,7 +119,7 @@ bool run_population(const Dataset* const* data, const std::uint64_t* seeds, std:
         (void)switch_at;
         pop = std::make_unique<P>(Params<T>{}, lane_seeds);
     }
-    const std::size_t rows = lane_data[0]->rows();
+    const std::size_t rows = batch.data[0]->rows();
     std::array<typename AgentType::state_type, Lanes> states{};
     std::array<typename AgentType::action_type, Lanes> targets{};
     std::array<T, Lanes> r{};
@@ -103,12 +127,7 @@ bool run_population(const Dataset* const* data, const std::uint64_t* seeds, std:
     bool ok = true;
     const auto trials = [&] {
         for (; t < rows; ++t) {
-            for (std::size_t l = 0; l < Lanes; ++l) {
-                const double* in = lane_data[l]->input_row(t);
-                const double* tg = lane_data[l]->target_row(t);
-                for (std::size_t i = 0; i < AgentType::inputs; ++i) states[l][i] = to_scalar<T>(in[i]);
-                for (std::size_t j = 0; j < AgentType::outputs; ++j) targets[l][j] = to_scalar<T>(tg[j]);
-            }
+            batch.template load_row<T>(t, states, targets);
             const auto& actions = pop->act(states);
             bool acted = true;
             for (std::size_t l = 0; l < Lanes; ++l) acted = acted && pop->status(l) == Status::ok;
