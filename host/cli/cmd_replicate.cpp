@@ -266,12 +266,7 @@ int run_grid(const char* tool, const GridOptions& o, const GridJob& job) {
     // (host::run_tasks: every run's results are those of its own Agent).
     const std::vector<std::vector<std::size_t>> batches = host::batches(mine, todo);
     std::atomic<std::size_t> runs_done{0};
-    const auto batch_label = [&](std::size_t n) {
-        const std::vector<std::size_t>& b = batches[n];
-        std::string label = host::task_name(mine[b.front()]);
-        if (b.size() > 1) label += " and " + std::to_string(b.size() - 1) + " more runs";
-        return label;
-    };
+    const auto label = [&](std::size_t n) { return batch_label(host::task_name(mine[batches[n].front()]), batches[n].size()); };
     host::TaskPool pool(
         batches.size(),
         [&](std::size_t n, std::string& why) {
@@ -299,10 +294,10 @@ int run_grid(const char* tool, const GridOptions& o, const GridJob& job) {
             }
             return true;
         },
-        batch_label);
+        label);
 
     const PoolRun ran = run_pool(tool, pool, writer, threads, batches.size(), mine.size(), already,
-                                 o.trials * learner_total, parts.string(), batch_label, [&] { return runs_done.load(); });
+                                 o.trials * learner_total, parts.string(), label, [&] { return runs_done.load(); });
     const double wall = ran.wall_seconds;
     const std::size_t started_threads = ran.threads_started;
     const std::size_t done = already + writer.written();

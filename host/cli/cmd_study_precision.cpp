@@ -212,12 +212,7 @@ int run_pass(const char* tool, const char* what, const std::vector<PrecisionTask
     // (host::run_precision_tasks: every run's results are those of its own Agent); one part per run.
     const std::vector<std::vector<std::size_t>> batches = host::precision_batches(tasks, todo);
     std::atomic<std::size_t> runs_done{0};
-    const auto batch_label = [&](std::size_t n) {
-        const std::vector<std::size_t>& b = batches[n];
-        std::string label = task_label(tasks[b.front()]);
-        if (b.size() > 1) label += " and " + std::to_string(b.size() - 1) + " more runs";
-        return label;
-    };
+    const auto label = [&](std::size_t n) { return batch_label(task_label(tasks[batches[n].front()]), batches[n].size()); };
     host::TaskPool pool(
         batches.size(),
         [&](std::size_t n, std::string& why) {
@@ -242,9 +237,9 @@ int run_pass(const char* tool, const char* what, const std::vector<PrecisionTask
             }
             return true;
         },
-        batch_label);
+        label);
     const PoolRun ran = run_pool(tool, pool, writer, threads, batches.size(), tasks.size(), already,
-                                 config.trials * srl::learner_count, parts.string(), batch_label,
+                                 config.trials * srl::learner_count, parts.string(), label,
                                  [&] { return runs_done.load(); });
     const std::size_t done = already + writer.written();
     pass.computed = writer.written();

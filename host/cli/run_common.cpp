@@ -291,6 +291,11 @@ bool prepare_parts(const char* tool, const fs::path& parts) {
 }
 
 // ---------------------------------------------------------------- the workers
+std::string batch_label(std::string first_run, std::size_t runs) {
+    if (runs > 1) first_run += " and " + std::to_string(runs - 1) + " more runs";
+    return first_run;
+}
+
 PoolRun run_pool(const char* tool, host::TaskPool& pool, host::BackgroundWriter& writer, std::size_t threads,
                  std::size_t todo, std::size_t total, std::size_t already, std::size_t trials_per_task,
                  const std::string& parts_dir, const std::function<std::string(std::size_t)>& label,

@@ -70,6 +70,8 @@ PoolRun run_pool(const char* tool, host::TaskPool& pool, host::BackgroundWriter&
                  std::size_t todo, std::size_t total, std::size_t already, std::size_t trials_per_task,
                  const std::string& parts_dir, const std::function<std::string(std::size_t)>& label,
                  const std::function<std::size_t()>& runs_done = nullptr);
+/// A batch's name in messages: its first run's, and "and N more runs" when it holds N + 1.
+std::string batch_label(std::string first_run, std::size_t runs);
 
 // ---------------------------------------------------------------- the report
 /// A Python script that draws a command's report from its CSVs.
