@@ -113,7 +113,8 @@ bool write_curves_csv(const std::string& path, const std::vector<std::string>& l
     for (const std::string& l : learners) out += "," + l;
     for (const std::string& l : learners) out += "," + l + "_ma100";
     out += "\n";
-    out.reserve(out.size() + dataset_count * trials * (20 + learner_count * 22));
+    const std::size_t row_bytes = 20 + learner_count * 22;  // about: a row's length
+    out.reserve(out.size() + dataset_count * trials * row_bytes);
     // one data set's rows
     const auto datasets = all_datasets();
     const auto block = [&](std::size_t d, std::string& text) {
@@ -144,7 +145,6 @@ bool write_curves_csv(const std::string& path, const std::vector<std::string>& l
     };
     // the second half of the data sets formatted on a thread of its own (on this one if none starts)
     const std::size_t half = dataset_count / 2;
-    const std::size_t row_bytes = 20 + learner_count * 22;
     std::string second;
     bool second_memory = false;
     const auto format_second = [&] {
