@@ -55,8 +55,9 @@ private:
 // scale_pose adds 1 to every coordinate, so the data's bits are those of the full chain.
 Eigen::Matrix4d position_frame(Arm arm, const Joints& q) {
     if (arm == Arm::puma) return puma_chain(q, 4);
-    Eigen::Matrix4d a = tp(q[0], 0.0) * tn(q[1], 0.5);
-    return a * tp(0.0, q[2]);  // the 3x3 set's t4 = 0
+    Joints r = q;
+    r[3] = 0.0;  // the 3x3 set's t4, as dataset_frame has it
+    return stanford_chain(r, 4);
 }
 
 }  // namespace

@@ -54,12 +54,12 @@ Eigen::Matrix4d puma_chain(const Joints& q, int frames) {
     return a;
 }
 
-Eigen::Matrix4d stanford_chain(const Joints& q) {
+Eigen::Matrix4d stanford_chain(const Joints& q, int frames) {
     // T3 = I; T4 carries the prismatic extension d3 = q[2].
     Eigen::Matrix4d a = tp(q[0], 0.0) * tn(q[1], 0.5);
-    a = a * tp(q[3], q[2]);
-    a = a * tn(q[4], 0.0);
-    a = a * rz(q[5], 0.0);
+    if (frames >= 4) a = a * tp(q[3], q[2]);
+    if (frames >= 5) a = a * tn(q[4], 0.0);
+    if (frames >= 6) a = a * rz(q[5], 0.0);
     return a;
 }
 

@@ -30,8 +30,9 @@ Eigen::Matrix4d rz(double t, double a);  // [c -s 0 a*c; s c 0 a*s; 0 0 1 0; 0 0
 
 // T1 * T2 * ... * T_frames of the PUMA-like arm (frames in 0..6; 0 gives the identity).
 Eigen::Matrix4d puma_chain(const Joints& q, int frames = 6);
-// T1 * ... * T6 of the Stanford-like arm (T3 = I, T4 = Tp(t4, d3)).
-Eigen::Matrix4d stanford_chain(const Joints& q);
+// T1 * ... * T_frames of the Stanford-like arm (T3 = I, T4 = Tp(t4, d3); frames in 2..6, so
+// frames 3 and 2 are the same product).
+Eigen::Matrix4d stanford_chain(const Joints& q, int frames = 6);
 // The full chain of either arm.
 Eigen::Matrix4d forward(Arm arm, const Joints& q);
 
