@@ -246,9 +246,8 @@ inline constexpr std::size_t spare_words = 3;
 /// next word, all of them without a branch between them; then, from the first miss: a hit is a
 /// draw (its fast path value), a miss whose wedge test accepts is a draw and takes the next word
 /// too, one that rejects takes two words and gives none (the slow path starts again with the
-/// word after). So draw s is the value of word s + shift(s); on AVX-512 (wide_lookups) the
-/// draws of all lanes are moved to their places by one vector pass of selects, elsewhere each
-/// such lane moves its own. A miss in the base strip (the tail) or at the last recorded word
+/// word after). So draw s is the value of word s + shift(s), and the lane moves its draws to
+/// their places. A miss in the base strip (the tail) or at the last recorded word
 /// (its U not recorded) calls the slow path itself, with that word and the generator after it;
 /// the draws whose words lie beyond the recorded ones are ziggurat::standard_normal<F> itself.
 /// So no lane's slow path holds up the vector code of the other lanes.
@@ -301,20 +300,10 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
     auto value_at = [&](std::size_t p, std::size_t l) noexcept { return p < Count ? out[p][l] : spare[p - Count][l]; };
     constexpr std::uint64_t last = std::uint64_t{1} << (P - 1);
     // Each lane that missed: the wedge test of every missed word but the last (which has no
-    // recorded U), then its stream read from its first miss. Draw s of a lane is the value of
-    // its word s + shift(s), shift(s) the words before it that gave no draw (a U, a rejected
-    // miss): shift(s) >= k from draw from[k - 1][l] on (Count: never). A lane whose shift would
-    // pass spare_words, or that reaches a miss of the base strip (the tail) or at the last
-    // recorded word, is finished by itself afterwards (`alone`).
-    using M = mask_for<F>;
-    std::array<Lane<M, Lanes>, spare_words> from;
-    for (auto& f : from) f.fill(static_cast<M>(Count));
+    // recorded U), without a branch between them; then its stream read from its first miss, and
+    // its draws moved to their places, by itself (on every instruction set: a vector pass of
+    // selects moving all lanes' draws at once measured slower, docs/design/2026-12-22-population.md)
     std::array<std::uint64_t, Lanes> accepts, specials;
-    std::size_t first_shift = Count;  // the first draw of any lane with a shift
-    // the shifts as a vector pass on AVX-512 (its selects are cheap there; the other instruction
-    // sets, whose 64-bit compares and blends are dear or missing, move each lane's draws by itself)
-    const bool vector_shifts = wide_lookup_now();
-    Bits alone = vector_shifts ? Bits{0} : walk;
     for (Bits w = walk; w != 0U; w &= static_cast<Bits>(w - 1U)) {
         const auto l = static_cast<std::size_t>(lowest_bit(w));
         const std::uint64_t miss = misses_of(l);
@@ -332,67 +321,10 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
         }
         accepts[l] = accept;
         specials[l] = special;
-        if (!vector_shifts) continue;
-        // the stream from the first miss: word p = s + shift is a miss that starts draw s < Count
-        std::size_t s = static_cast<std::size_t>(lowest_bit(miss));
-        std::size_t shift = 0;
-        std::array<std::size_t, spare_words + 2> at{};  // at[k]: the draw from which shift > k
-        bool by_itself = false;
-        for (;;) {
-            const std::size_t p = s + shift;
-            const std::uint64_t bit = std::uint64_t{1} << p;
-            if (SRL_UNLIKELY((special & bit) != 0U)) {
-                by_itself = true;
-                break;
-            }
-            if ((accept & bit) != 0U) {  // a draw; its U gives none
-                ++s;
-                at[shift] = s;
-                shift += 1;
-            } else {  // rejected: the miss and its U give none
-                at[shift] = s;
-                at[shift + 1] = s;
-                shift += 2;
-            }
-            if (SRL_UNLIKELY(shift > spare_words)) {  // more words than recorded
-                by_itself = true;
-                break;
-            }
-            if (s == Count) break;
-            // the run of hits from word s + shift up to the next miss
-            const std::uint64_t ahead = miss >> (s + shift);  // s + shift < P < 64
-            if (ahead == 0U) break;
-            const std::size_t run = static_cast<std::size_t>(lowest_bit(ahead));
-            if (run >= Count - s) break;
-            s += run;
-        }
-        if (SRL_UNLIKELY(by_itself)) {
-            alone |= static_cast<Bits>(Bits{1} << l);
-            continue;
-        }
-        for (std::size_t k = 0; k < shift; ++k) from[k][l] = static_cast<M>(at[k]);
-        first_shift = at[0] < first_shift ? at[0] : first_shift;
-        g.set(l, ends[shift].get(l));  // Count + shift words taken
     }
-    // the shifts of every lane at once, draw by draw upwards (draw s reads words s to s + 3,
-    // which no earlier step has written)
-    for (std::size_t s = first_shift; s < Count; ++s) {
-        const Lane<F, Lanes>* row[spare_words + 1];
-        for (std::size_t k = 0; k <= spare_words; ++k) row[k] = s + k < Count ? &out[s + k] : &spare[s + k - Count];
-        static_assert(spare_words == 3, "the select below takes words s to s + 3");
-        const Lane<F, Lanes>& r1 = *row[1];
-        const Lane<F, Lanes>& r2 = *row[2];
-        const Lane<F, Lanes>& r3 = *row[3];
-        const auto at_s = static_cast<M>(s);
-        SRL_LANE_LOOP for (std::size_t l = 0; l < Lanes; ++l) {
-            const F v = at_s >= from[2][l] ? r3[l] : at_s >= from[1][l] ? r2[l] : at_s >= from[0][l] ? r1[l] : out[s][l];
-            out[s][l] = v;
-        }
-    }
-    // the lanes finished by themselves: their columns are as the fast path left them
-    while (SRL_UNLIKELY(alone != 0U)) {
-        const auto l = static_cast<std::size_t>(lowest_bit(alone));
-        alone &= static_cast<Bits>(alone - 1U);
+    // each lane that missed, by itself: its column is as the fast path left it
+    for (Bits w = walk; w != 0U; w &= static_cast<Bits>(w - 1U)) {
+        const auto l = static_cast<std::size_t>(lowest_bit(w));
         const std::uint64_t miss = misses_of(l);
         const std::uint64_t accept = accepts[l];
         const std::uint64_t special = specials[l];
