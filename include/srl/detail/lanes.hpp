@@ -322,7 +322,8 @@ void standard_normals(Generators<Lanes>& g, std::array<Lane<F, Lanes>, N>& z, st
         accepts[l] = accept;
         specials[l] = special;
     }
-    // each lane that missed, by itself: its column is as the fast path left it
+    // each lane that missed, by itself: its column is as the fast path left it (a second loop:
+    // the wedge tests of every lane first measured faster than both steps in one loop per lane)
     for (Bits w = walk; w != 0U; w &= static_cast<Bits>(w - 1U)) {
         const auto l = static_cast<std::size_t>(lowest_bit(w));
         const std::uint64_t miss = misses_of(l);
