@@ -543,7 +543,13 @@ def group_interrupt():
     b.p.send_signal(signal.SIGINT)
     said = b.wait_for_line("Ctrl-C again")
     check(said, "the first Ctrl-C is answered")
+    # the parts of the batches completed before it may still be landing (the background writer
+    # puts them one by one): count once they are all there, while the next batch still runs
+    deadline = time.time() + 5
+    while count_parts(d) not in ends and time.time() < deadline and b.p.poll() is None:
+        time.sleep(0.002)
     at_second = count_parts(d)
+    check(at_second in ends, f"{at_second} parts at the second Ctrl-C (whole batches: {ends})")
     b.p.send_signal(signal.SIGINT)
     rc, err = b.finish()
     check(rc == 130, f"two Ctrl-C: exit {rc}")
